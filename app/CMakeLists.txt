@@ -1,0 +1,23 @@
+# app/: the two executables and the wiring they share.
+#   eiha_runtime   - trial wiring shared by the GUI and the CLI (robot, partner,
+#                    devices, agent, recorder on one session clock)
+#   eiha           - the headless command-line tool (one file per subcommand in cli/)
+#   eiha-workbench - the Qt GUI
+
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
+
+eiha_add_library(eiha_runtime DIRS ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
+target_include_directories(eiha_runtime PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(eiha_runtime PUBLIC eiha_core eiha_devices eiha_sessions eiha_resources Qt6::Core)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
+add_executable(eiha ${cli_sources})
+target_link_libraries(eiha PRIVATE eiha_runtime)
+eiha_set_warnings(eiha)
+
+file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/workbench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/workbench/*.h)
+add_executable(eiha-workbench ${gui_sources})
+target_link_libraries(eiha-workbench PRIVATE eiha_runtime eiha_widgets Qt6::Widgets)
+eiha_set_warnings(eiha-workbench)
+
+install(TARGETS eiha eiha-workbench RUNTIME DESTINATION bin)

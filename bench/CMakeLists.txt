@@ -1,0 +1,11 @@
+# Benchmarks: each bench/bench_*.cpp is a Google Benchmark executable. They are
+# built with the project but not run by the tests; see docs/performance.md.
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE eiha_runtime eiha_widgets benchmark::benchmark Qt6::Widgets)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE EIHA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

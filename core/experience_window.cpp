@@ -1,0 +1,63 @@
+#include "core/experience_window.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+namespace eiha::core {
+
+const std::vector<double>& countLogTable(size_t n) {
+  static std::mutex mutex;
+  static std::map<size_t, std::unique_ptr<std::vector<double>>> tables;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& table = tables[n];
+  if (!table) {
+    table = std::make_unique<std::vector<double>>(n + 1, 0.0);
+    for (size_t c = 1; c <= n; ++c) (*table)[c] = static_cast<double>(c) * std::log2(static_cast<double>(c));
+  }
+  return *table;
+}
+
+ExperienceWindow::ExperienceWindow(const std::vector<const std::vector<uint8_t>*>& frames) {
+  horizon_ = frames.size();
+  if (horizon_ == 0) throw std::invalid_argument("an experience window needs at least one frame");
+  variables_ = frames.front()->size();
+  bins_.resize(variables_ * horizon_);
+  for (size_t j = 0; j < horizon_; ++j) {
+    const std::vector<uint8_t>& frame = *frames[j];
+    if (frame.size() != variables_) throw std::invalid_argument("frames of one window differ in size");
+    for (size_t k = 0; k < variables_; ++k) bins_[k * horizon_ + j] = frame[k];
+  }
+  computeMarginals();
+}
+
+ExperienceWindow::ExperienceWindow(size_t variables, size_t horizon, std::vector<uint8_t> variableMajorBins)
+    : variables_(variables), horizon_(horizon), bins_(std::move(variableMajorBins)) {
+  if (bins_.size() != variables_ * horizon_) throw std::invalid_argument("window size mismatch");
+  if (horizon_ == 0) throw std::invalid_argument("an experience window needs at least one frame");
+  computeMarginals();
+}
+
+void ExperienceWindow::computeMarginals() {
+  const std::vector<double>& clogc = countLogTable(horizon_);
+  marginal_.assign(variables_, 0.0);
+  constant_.assign(variables_, 0);
+  for (size_t k = 0; k < variables_; ++k) {
+    std::array<uint16_t, 256> counts{};
+    const uint8_t* x = series(k);
+    for (size_t j = 0; j < horizon_; ++j) ++counts[x[j]];
+    double s = 0.0;
+    bool constant = false;
+    for (uint16_t c : counts) {
+      s += clogc[c];
+      if (c == horizon_) constant = true;
+    }
+    marginal_[k] = s;
+    constant_[k] = constant ? 1 : 0;
+  }
+}
+
+}  // namespace eiha::core

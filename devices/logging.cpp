@@ -1,0 +1,3 @@
+#include "devices/logging.h"
+
+Q_LOGGING_CATEGORY(lc_devices, "eiha.devices")

@@ -1,0 +1,3 @@
+#include "sessions/logging.h"
+
+Q_LOGGING_CATEGORY(lc_sessions, "eiha.sessions")

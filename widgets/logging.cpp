@@ -1,0 +1,3 @@
+#include "widgets/logging.h"
+
+Q_LOGGING_CATEGORY(lc_widgets, "eiha.widgets")
