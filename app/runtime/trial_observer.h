@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include <opencv2/core/mat.hpp>
+
 #include "core/agent.h"
 #include "core/trial_event.h"
 
@@ -35,6 +37,13 @@ class TrialObserver {
   virtual void agentStepped(const eiha::core::AgentSnapshot& snapshot) = 0;
   virtual void eventHappened(const eiha::core::TrialEvent& event) = 0;
   virtual void trialEnded(const TrialEnd& end) = 0;
+  /// A camera image (robot_camera or scene_camera), BGR 8-bit, at session time t_ms.
+  /// Observers that do not record video ignore it.
+  virtual void videoFrame(const std::string& kind, int64_t t_ms, const cv::Mat& bgr) {
+    (void)kind;
+    (void)t_ms;
+    (void)bgr;
+  }
 };
 
 }  // namespace eiha::app

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/sensor_layout.h"
+#include "core/sensorimotor_frame.h"
+#include "core/trial_event.h"
+
+namespace eiha::devices {
+
+/// Connection state of a live source, as the device manager and the status bar show it.
+enum class DeviceState { Connecting, Live, Lost, Reconnecting, Stopped };
+
+/// "connecting", "live", "lost", "reconnecting", "stopped".
+const char* deviceStateName(DeviceState state);
+
+/// A source of some of the sensorimotor variables (camera: image_00..63 and
+/// face_detected; eye tracker: attention; drum: beat_detected; the simulation:
+/// all of them). The frame assembler samples every source at 10 Hz.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  /// Short name used in messages, events and the status bar: "camera", "eye-tracker", "drum", "simulation".
+  virtual std::string name() const = 0;
+  /// Layout names of the variables this source supplies.
+  virtual std::vector<std::string> variables() const = 0;
+  /// Writes the latest value of each of its variables into `frame` (NaN when
+  /// the device is lost), and appends the events that happened since the last
+  /// call (beats, gaze, face found/lost, device_lost/device_back...).
+  /// Thread safe and non-blocking; called on the trial thread.
+  virtual void sample(int64_t t_ms, const eiha::core::SensorLayout& layout, eiha::core::SensorimotorFrame& frame,
+                      std::vector<eiha::core::TrialEvent>& events) = 0;
+  /// Current connection state. Thread safe.
+  virtual DeviceState state() const = 0;
+};
+
+}  // namespace eiha::devices
