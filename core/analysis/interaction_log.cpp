@@ -30,9 +30,12 @@ std::optional<std::string> jsonStringField(std::string_view json, std::string_vi
 namespace {
 ActionId actionOf(const TrialEvent& event) {
   const auto name = jsonStringField(event.detail, "action");
-  if (!name) throw std::invalid_argument(event.kind + " event at " + std::to_string(event.t_ms) + " ms has no action name");
+  if (!name)
+    throw std::invalid_argument(event.kind + " event at " + std::to_string(event.t_ms) + " ms has no action name");
   const auto id = ActionRepertoire::parse(*name);
-  if (!id) throw std::invalid_argument(event.kind + " event at " + std::to_string(event.t_ms) + " ms: unknown action '" + *name + "'");
+  if (!id)
+    throw std::invalid_argument(event.kind + " event at " + std::to_string(event.t_ms) + " ms: unknown action '" +
+                                *name + "'");
   return *id;
 }
 }  // namespace
@@ -55,7 +58,8 @@ void InteractionLogBuilder::add(const TrialEvent& event) {
     }
   } else if (kind == "partner_hide_start" || kind == "partner_drum_start") {
     auto& open = kind == "partner_hide_start" ? openHide_ : openDrum_;
-    open = HumanTurnRecord{kind == "partner_hide_start" ? Behaviour::Peekaboo : Behaviour::Drumming, event.t_ms, event.t_ms};
+    open = HumanTurnRecord{kind == "partner_hide_start" ? Behaviour::Peekaboo : Behaviour::Drumming, event.t_ms,
+                           event.t_ms};
   } else if (kind == "partner_hide_end" || kind == "partner_drum_end") {
     auto& open = kind == "partner_hide_end" ? openHide_ : openDrum_;
     if (open) {

@@ -44,8 +44,8 @@ std::optional<double> mean(const std::vector<double>& values) {
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
 }
 
-std::optional<PermutationResult> permutationTest(const std::vector<double>& x, const std::vector<double>& y, int samples,
-                                                 uint64_t seed) {
+std::optional<PermutationResult> permutationTest(const std::vector<double>& x, const std::vector<double>& y,
+                                                 int samples, uint64_t seed) {
   if (x.empty() || y.empty()) return std::nullopt;
   if (samples < 1) throw std::invalid_argument("permutation test: samples must be >= 1");
   PermutationResult result;

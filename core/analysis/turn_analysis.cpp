@@ -19,9 +19,8 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
 
   std::vector<size_t> humanOrder(log.humanTurns.size());
   for (size_t i = 0; i < humanOrder.size(); ++i) humanOrder[i] = i;
-  std::stable_sort(humanOrder.begin(), humanOrder.end(), [&](size_t a, size_t b) {
-    return log.humanTurns[a].start_ms < log.humanTurns[b].start_ms;
-  });
+  std::stable_sort(humanOrder.begin(), humanOrder.end(),
+                   [&](size_t a, size_t b) { return log.humanTurns[a].start_ms < log.humanTurns[b].start_ms; });
 
   for (Behaviour b : {Behaviour::Peekaboo, Behaviour::Drumming}) {
     const ActionId characteristic = ActionRepertoire::characteristicAction(b);
@@ -60,7 +59,8 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
           break;
         case Segment::PeekabooHidden:
           if (a == ActionId::Home) {
-            result.robotTurns.push_back({Behaviour::Peekaboo, actions[first].start_ms, actions[i].end_ms, first, i, {}});
+            result.robotTurns.push_back(
+                {Behaviour::Peekaboo, actions[first].start_ms, actions[i].end_ms, first, i, {}});
             state = Segment::Idle;
           } else {
             breaks.push_back(actions[first].start_ms);  // unfinished turn
@@ -81,7 +81,8 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
           if (a == ActionId::DrumHit) {
             // another hit of the same turn
           } else if (closesDrumTurn(a)) {
-            result.robotTurns.push_back({Behaviour::Drumming, actions[first].start_ms, actions[i].end_ms, first, i, {}});
+            result.robotTurns.push_back(
+                {Behaviour::Drumming, actions[first].start_ms, actions[i].end_ms, first, i, {}});
             state = Segment::Idle;
           } else {
             breaks.push_back(actions[first].start_ms);
@@ -127,7 +128,8 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
   };
   std::vector<Item> items;
   for (int64_t t : breaks) items.push_back({t, -1});
-  for (size_t k = 0; k < result.robotTurns.size(); ++k) items.push_back({result.robotTurns[k].start_ms, static_cast<int>(k)});
+  for (size_t k = 0; k < result.robotTurns.size(); ++k)
+    items.push_back({result.robotTurns[k].start_ms, static_cast<int>(k)});
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.t_ms < b.t_ms; });
 
   std::array<int, kBehaviourCount> run{0, 0};

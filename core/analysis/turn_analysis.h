@@ -26,8 +26,8 @@ struct TurnCriterion {
 /// then right-arm-down or home; no-ops may be interspersed anywhere.
 struct RobotTurn {
   Behaviour game = Behaviour::Peekaboo;
-  int64_t start_ms = 0;  ///< start of its first action (hide-face / start-drum)
-  int64_t end_ms = 0;    ///< end of its closing action (home / right-arm-down)
+  int64_t start_ms = 0;    ///< start of its first action (hide-face / start-drum)
+  int64_t end_ms = 0;      ///< end of its closing action (home / right-arm-down)
   size_t firstAction = 0;  ///< index into InteractionLog::actions
   size_t lastAction = 0;
   /// Index into InteractionLog::humanTurns of the human turn answering it: a
@@ -40,7 +40,7 @@ struct RobotTurn {
 struct BehaviourOutcome {
   bool learned = false;
   std::optional<int64_t> firstCharacteristic_ms;  ///< first start of hide-face / drum-hit
-  std::optional<int64_t> learned_ms;  ///< end of the robot's third consecutive answered turn
+  std::optional<int64_t> learned_ms;              ///< end of the robot's third consecutive answered turn
   /// learned_ms - firstCharacteristic_ms in seconds (the paper's learning time); nullopt if not learned.
   std::optional<double> learningTime_s;
   /// Time at which the criterion became known (start of the third answering human turn), ms.
@@ -52,7 +52,7 @@ struct BehaviourOutcome {
 
 /// Segmented turns and the criterion for both games.
 struct TurnAnalysis {
-  std::vector<RobotTurn> robotTurns;  ///< complete robot turns in time order
+  std::vector<RobotTurn> robotTurns;                       ///< complete robot turns in time order
   std::array<BehaviourOutcome, kBehaviourCount> outcomes;  ///< indexed by Behaviour
 
   const BehaviourOutcome& outcome(Behaviour b) const { return outcomes[static_cast<int>(b)]; }

@@ -1,6 +1,8 @@
 // Fisher's exact test and the permutation test against values worked out by hand.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/analysis/statistics.h"
 
 using namespace eiha::core;
