@@ -5,7 +5,12 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE eiha_runtime eiha_widgets benchmark::benchmark Qt6::Widgets)
+  if(name MATCHES "^bench_core_")
+    # Engine benchmarks link the engine only.
+    target_link_libraries(${name} PRIVATE eiha_core benchmark::benchmark)
+  else()
+    target_link_libraries(${name} PRIVATE eiha_runtime eiha_widgets benchmark::benchmark Qt6::Widgets)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE EIHA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -58,6 +58,19 @@ void ExperienceWindow::computeMarginals() {
     marginal_[k] = s;
     constant_[k] = constant ? 1 : 0;
   }
+  if (horizon_ <= 64) {
+    maskStart_.assign(variables_ + 1, 0);
+    masks_.clear();
+    for (size_t k = 0; k < variables_; ++k) {
+      maskStart_[k] = static_cast<uint32_t>(masks_.size());
+      std::array<uint64_t, 256> byBin{};
+      const uint8_t* x = series(k);
+      for (size_t j = 0; j < horizon_; ++j) byBin[x[j]] |= uint64_t{1} << j;
+      for (uint64_t m : byBin)
+        if (m) masks_.push_back(m);
+    }
+    maskStart_[variables_] = static_cast<uint32_t>(masks_.size());
+  }
 }
 
 }  // namespace eiha::core

@@ -30,6 +30,14 @@ class ExperienceWindow {
   bool isConstant(size_t k) const { return constant_[k] != 0; }
   const std::vector<uint8_t>& bins() const { return bins_; }
 
+  /// Position masks (horizon <= 64 only): for each bin value present in variable k,
+  /// a bit mask of the samples j holding it. The joint count of bins (a, b) of two
+  /// windows is popcount(maskA & maskB), which makes the joint entropy cheap when a
+  /// variable takes few values in a window (the usual case).
+  bool hasMasks() const { return !maskStart_.empty(); }
+  const uint64_t* masksBegin(size_t k) const { return masks_.data() + maskStart_[k]; }
+  size_t maskCount(size_t k) const { return maskStart_[k + 1] - maskStart_[k]; }
+
  private:
   void computeMarginals();
 
@@ -38,6 +46,8 @@ class ExperienceWindow {
   std::vector<uint8_t> bins_;
   std::vector<double> marginal_;
   std::vector<uint8_t> constant_;
+  std::vector<uint64_t> masks_;
+  std::vector<uint32_t> maskStart_;  // variables + 1 offsets into masks_
 };
 
 /// c * log2(c) for c = 0..n (0 log 0 = 0); shared by the fast kernel and the window.

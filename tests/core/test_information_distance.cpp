@@ -124,6 +124,16 @@ TEST(InformationDistance, FastKernelMatchesReferenceOnRandomWindows) {
   EXPECT_LE(worst, 1e-9);
 }
 
+// Long windows (above 64 samples) use the pair-counting path only.
+TEST(InformationDistance, LongWindowsMatchReference) {
+  std::mt19937 rng(23);
+  for (int t = 0; t < 50; ++t) {
+    const Series a = randomSeries(rng, 20, 80, 8, 0.2);
+    const Series b = randomSeries(rng, 20, 80, 8, 0.2);
+    EXPECT_NEAR(InformationDistance::distance(windowOf(a), windowOf(b)), reference::distance(a, b), 1e-9);
+  }
+}
+
 TEST(InformationDistance, WindowFromFramesIsTransposed) {
   const std::vector<uint8_t> f0{1, 2}, f1{3, 4}, f2{5, 6};
   const ExperienceWindow w({&f0, &f1, &f2});
