@@ -1,0 +1,139 @@
+// The experience map and the experience table, offscreen.
+
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+#include <QSortFilterProxyModel>
+#include <QTest>
+
+#include "widgets/action_palette.h"
+#include "widgets/experience_map_view.h"
+#include "widgets/experience_table_model.h"
+
+namespace {
+
+using namespace eiha::widgets;
+
+bool near(QColor a, QColor b, int tolerance = 12) {
+  return std::abs(a.red() - b.red()) <= tolerance && std::abs(a.green() - b.green()) <= tolerance &&
+         std::abs(a.blue() - b.blue()) <= tolerance;
+}
+
+MapPoint point(int64_t id, double x, double y, double value, int dominant, uint32_t count) {
+  MapPoint p;
+  p.id = id;
+  p.x = x;
+  p.y = y;
+  p.value = value;
+  p.dominantAction = dominant;
+  if (dominant >= 0) p.actionCounts[static_cast<size_t>(dominant)] = count;
+  p.mass = count;
+  return p;
+}
+
+QStringList actionNames() {
+  return {"home",          "hide-face",      "no-op",         "right-arm-up", "left-arm-up", "right-arm-down",
+          "left-arm-down", "right-arm-wave", "left-arm-wave", "drum-hit",     "start-drum"};
+}
+
+TEST(ExperienceMapView, PointsAreDrawnAndFoundWhereTheyAre) {
+  ExperienceMapView map;
+  map.resize(400, 400);
+  map.setActionNames(actionNames());
+  map.setValueRange(0.0, 2.0);
+  map.setPoints({point(1, 0, 0, 0.0, 0, 1), point(2, 1, 0, 2.0, 1, 1), point(3, 0, 1, 1.0, 9, 1)});
+  ASSERT_EQ(map.pointCount(), 3u);
+  // Square plot 384 px; data box side 1 * 1.16 centred on (0.5, 0.5): point (0,0) at
+  // x = 8 + 0.08 / 1.16 * 384 = 34.48, y = 392 - 34.48 = 357.52.
+  const QPointF origin = map.widgetPosition(*map.find(1));
+  EXPECT_NEAR(origin.x(), 8 + 0.08 / 1.16 * 384, 1e-6);
+  EXPECT_NEAR(origin.y(), 392 - 0.08 / 1.16 * 384, 1e-6);
+  EXPECT_EQ(map.pointAt(origin), std::optional<int64_t>(1));
+  EXPECT_EQ(map.pointAt(map.widgetPosition(*map.find(3)) + QPointF(3, 0)), std::optional<int64_t>(3));
+  EXPECT_FALSE(map.pointAt(QPointF(200, 200)).has_value());
+
+  // Colour by value, quantised to 32 steps: point 2 (value 2 = top of the scale) is
+  // drawn in the colour of the last step's centre, 31.5 / 32 of the range.
+  QImage shot = map.grab().toImage();
+  const QPoint p2 = map.widgetPosition(*map.find(2)).toPoint();
+  EXPECT_TRUE(near(shot.pixelColor(p2), ActionPalette::valueColour(31.5 / 32 * 2, 0, 2), 3))
+      << shot.pixelColor(p2).name().toStdString();
+  // Colour by dominant action: hide-face red.
+  QSignalSpy modeChanged(&map, &ExperienceMapView::colourModeChanged);
+  map.setColourMode(ExperienceMapView::ColourMode::DominantAction);
+  EXPECT_EQ(modeChanged.count(), 1);
+  shot = map.grab().toImage();
+  EXPECT_TRUE(near(shot.pixelColor(p2), ActionPalette::actionColour(1))) << shot.pixelColor(p2).name().toStdString();
+}
+
+TEST(ExperienceMapView, TooltipNamesIdValueMassAndActions) {
+  ExperienceMapView map;
+  map.setActionNames(actionNames());
+  MapPoint p = point(7, 0, 0, 0.5, 1, 2);
+  p.actionCounts[0] = 1;
+  p.mass = 3;
+  map.setPoints({p});
+  const QString text = map.tooltipText(7);
+  EXPECT_TRUE(text.contains(QStringLiteral("experience 7"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("value 0.500")));
+  EXPECT_TRUE(text.contains(QStringLiteral("mass 3")));
+  EXPECT_TRUE(text.contains(QStringLiteral("hide-face: 2")));
+  EXPECT_TRUE(text.contains(QStringLiteral("home: 1")));
+  EXPECT_FALSE(text.contains(QStringLiteral("drum-hit")));
+  EXPECT_TRUE(map.tooltipText(99).isEmpty());
+}
+
+TEST(ExperienceMapView, PointsDoNotJumpWhenOneIsAddedInside) {
+  ExperienceMapView map;
+  map.resize(400, 400);
+  map.setPoints({point(1, 0, 0, 0, 0, 1), point(2, 4, 0, 0, 0, 1), point(3, 0, 4, 0, 0, 1)});
+  const QPointF before = map.widgetPosition(*map.find(2));
+  map.setPoints({point(1, 0, 0, 0, 0, 1), point(2, 4, 0, 0, 0, 1), point(3, 0, 4, 0, 0, 1), point(4, 2, 2, 0, 0, 1)});
+  EXPECT_EQ(map.widgetPosition(*map.find(2)), before);
+  // A point far outside grows the view; the map then fits all of them.
+  map.setPoints({point(1, 0, 0, 0, 0, 1), point(2, 40, 0, 0, 0, 1)});
+  const QPointF far = map.widgetPosition(*map.find(2));
+  EXPECT_GE(far.x(), 0);
+  EXPECT_LE(far.x(), 400);
+}
+
+TEST(ExperienceMapView, ClickReportsTheExperience) {
+  ExperienceMapView map;
+  map.resize(300, 300);
+  map.setPoints({point(5, 0, 0, 1, 0, 1), point(6, 1, 1, 1, 0, 1)});
+  map.setCurrent(6);
+  map.setNeighbours({5});
+  map.setSelected(5);
+  QSignalSpy clicked(&map, &ExperienceMapView::experienceClicked);
+  QTest::mouseClick(&map, Qt::LeftButton, {}, map.widgetPosition(*map.find(5)).toPoint());
+  ASSERT_EQ(clicked.count(), 1);
+  EXPECT_EQ(clicked.first().first().value<int64_t>(), 5);
+  EXPECT_EQ(map.current(), std::optional<int64_t>(6));
+  // The current experience's white ring (radius 9) passes 9 px right of it.
+  const QImage shot = map.grab().toImage();
+  const QPoint ring = (map.widgetPosition(*map.find(6)) + QPointF(9, 0)).toPoint();
+  EXPECT_GT(qGray(shot.pixel(ring)), 200);
+}
+
+TEST(ExperienceTableModel, SortsNumericallyThroughAProxy) {
+  ExperienceTableModel model;
+  model.setRows({{1, 0.5, 10, 3.0, "home"}, {2, 1.5, 2, 1.0, "hide-face"}, {10, -0.1, 100, 2.0, ""}});
+  QSortFilterProxyModel proxy;
+  proxy.setSourceModel(&model);
+  proxy.setSortRole(ExperienceTableModel::kSortRole);
+  proxy.sort(ExperienceTableModel::ValueColumn, Qt::DescendingOrder);
+  EXPECT_EQ(proxy.data(proxy.index(0, 0), ExperienceTableModel::kIdRole).toLongLong(), 2);
+  EXPECT_EQ(proxy.data(proxy.index(2, 0), ExperienceTableModel::kIdRole).toLongLong(), 10);
+  proxy.sort(ExperienceTableModel::MassColumn, Qt::AscendingOrder);  // 2 < 10 < 100 numerically, not as text
+  EXPECT_EQ(proxy.data(proxy.index(0, 0), ExperienceTableModel::kIdRole).toLongLong(), 2);
+  EXPECT_EQ(proxy.data(proxy.index(1, 0), ExperienceTableModel::kIdRole).toLongLong(), 1);
+  proxy.sort(ExperienceTableModel::AgeColumn, Qt::AscendingOrder);
+  EXPECT_EQ(proxy.data(proxy.index(0, 0), ExperienceTableModel::kIdRole).toLongLong(), 2);
+  EXPECT_EQ(model.data(model.index(2, ExperienceTableModel::DominantActionColumn), Qt::DisplayRole).toString(),
+            QStringLiteral("(none)"));
+  EXPECT_EQ(model.rowOf(10), std::optional<int>(2));
+  EXPECT_EQ(model.headerData(ExperienceTableModel::AgeColumn, Qt::Horizontal, Qt::DisplayRole).toString(),
+            QStringLiteral("age (s)"));
+}
+
+}  // namespace

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "widgets/image_view.h"
+
+class QToolButton;
+
+namespace eiha::widgets {
+
+/// The robot's eye camera: the image, the face box the detector found, and
+/// (toggleable) the 8 x 8 sensor grid the engine sees, drawn as grid lines
+/// over the image plus the 64 cell intensities as an inset mosaic.
+/// GUI thread only.
+class RobotCameraView : public ImageView {
+  Q_OBJECT
+ public:
+  explicit RobotCameraView(QWidget* parent = nullptr);
+
+  /// Detected face box in image pixels, or nullopt when no face is detected.
+  void setFaceBox(std::optional<QRectF> box);
+  std::optional<QRectF> faceBox() const { return faceBox_; }
+  /// The 64 grid intensities (0..255, row-major, image_00 = top left); other sizes clear the inset.
+  void setGridCells(std::vector<double> intensities);
+  const std::vector<double>& gridCells() const { return gridCells_; }
+  bool gridVisible() const { return gridVisible_; }
+  /// The checkable button in the top-right corner that toggles the grid.
+  QToolButton* gridToggle() const { return gridToggle_; }
+
+ public slots:
+  void setGridVisible(bool visible);
+
+ signals:
+  void gridVisibleChanged(bool visible);
+
+ protected:
+  void paintOverlay(QPainter& painter, const QTransform& imageToWidget) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  std::optional<QRectF> faceBox_;
+  std::vector<double> gridCells_;
+  bool gridVisible_ = true;
+  QToolButton* gridToggle_;
+};
+
+}  // namespace eiha::widgets
