@@ -1,0 +1,350 @@
+// Exports and imports of a recorded trial: CSV (frames, events, annotations,
+// experiences), ELAN .eaf, BORIS .boris and Pupil Player gaze_positions.csv,
+// with round trips and malformed input (a clear error, nothing half-imported).
+
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <set>
+#include <tuple>
+
+#include "sessions/annotation_dao.h"
+#include "sessions/boris_export.h"
+#include "sessions/csv_table.h"
+#include "sessions/database.h"
+#include "sessions/eaf_file.h"
+#include "sessions/event_dao.h"
+#include "sessions/pupil_gaze_import.h"
+#include "sessions/recorder.h"
+#include "sessions/trial_csv.h"
+#include "sessions/trial_dao.h"
+#include "tests/sessions/support_store.h"
+#include "tests/sessions/support_synthetic.h"
+
+using namespace eiha::sessions;
+using eiha::core::SensorLayout;
+using eiha::testing::readFileBytes;
+using eiha::testing::syntheticRaw;
+using eiha::testing::syntheticSnapshot;
+using eiha::testing::writeFileBytes;
+
+namespace {
+
+const std::string kData = std::string(EIHA_TEST_DATA_DIR) + "/sessions/";
+
+using AnnotationKey = std::tuple<std::string, std::string, std::string, int64_t, int64_t, std::string>;
+
+std::multiset<AnnotationKey> keys(const std::vector<AnnotationRow>& rows, bool withSource = true) {
+  std::multiset<AnnotationKey> out;
+  for (const auto& a : rows) out.insert({a.tier, a.coder, a.label, a.start_ms, a.end_ms, withSource ? a.source : ""});
+  return out;
+}
+
+class ExportTest : public eiha::testing::StoreTest {
+ protected:
+  void SetUp() override {
+    StoreTest::SetUp();
+    file_ = path("study.sqlite");
+    {
+      Recorder recorder(file_);
+      trial_ = recorder.startTrial({"exports", "P03", "stm", "{}", 11, "{}", ""}, layout_);
+      for (int64_t step = 0; step < 80; ++step) recorder.step(syntheticSnapshot(layout_, step));
+      recorder.event({1200, "beat", 0.5, R"({"source":"midi","note":38})"});
+      recorder.event({2000, "face_lost", 0, ""});
+      recorder.event({3500, "face_found", 0, ""});
+      recorder.event({4100, "beat", 0.9, ""});
+      for (int i = 0; i < 20; ++i)
+        recorder.videoFrame("robot_camera", 40 * i, VideoImage{32, 24, std::vector<uint8_t>(32 * 24 * 3, uint8_t(i))});
+      recorder.endTrial({"complete", R"({"peekaboo":{"learned":false,"learning_time_s":null}})", 8000});
+    }
+    ASSERT_TRUE(db_.open(file_).ok());
+    other_ = TrialDao(db_.connection()).insert({"exports", "P04", "none", "{}", 12, "{}", ""}, "");
+    AnnotationDao annotations(db_.connection());
+    annotations.insert({0, trial_, "anna", "turns", "robot hides", 1500, 2990, "manual", "", ""});
+    annotations.insert({0, trial_, "anna", "turns", "partner <looks> & \"smiles\"", 3001, 3999, "manual", "", ""});
+    annotations.insert({0, trial_, "ben", "turns", "robot hides", 1510, 3002, "manual", "", ""});
+    annotations.insert({0, trial_, "", "notes", "comma, and\nnewline", 100, 7001, "manual", "", ""});
+    annotations.insert({0, trial_, "analysis", "turns", "turn", 1400, 3100, "proposed", "", ""});
+  }
+  int64_t annotationCount(int64_t trial) { return static_cast<int64_t>(AnnotationDao(db_.connection()).annotations(trial).size()); }
+
+  SensorLayout layout_ = SensorLayout::paperDefault();
+  std::string file_;
+  int64_t trial_ = 0, other_ = 0;
+  Database db_;
+};
+
+}  // namespace
+
+TEST_F(ExportTest, FramesCsvHasOneColumnPerVariableWithTheRawValues) {
+  const std::string out = path("frames.csv");
+  EXPECT_EQ(TrialCsv(db_).exportFrames(trial_, out), 80);
+  const CsvTable table = CsvTable::read(out);
+  ASSERT_EQ(table.header.size(), 8u + 107u);
+  EXPECT_EQ(table.header[0], "step");
+  EXPECT_EQ(table.header[8], "image_00");
+  EXPECT_EQ(table.header[8 + 64], "head_0");
+  EXPECT_EQ(table.header.back(), "hide_score");
+  ASSERT_EQ(table.rows.size(), 80u);
+  const auto& row = table.rows[42];
+  EXPECT_EQ(row[0], "42");
+  EXPECT_EQ(row[1], "4200");
+  EXPECT_EQ(row[2], "no-op");  // action index 42 / 15 = 2
+  for (size_t v = 0; v < 107; ++v)
+    ASSERT_EQ(CsvTable::parseNumber(row[8 + v], out, 0, table.header[8 + v]),
+              static_cast<double>(static_cast<float>(syntheticRaw(layout_, 42, v))));
+}
+
+TEST_F(ExportTest, EventsCsvRoundTrip) {
+  const std::string out = path("events.csv");
+  EXPECT_EQ(TrialCsv(db_).exportEvents(trial_, out), 4);
+  EXPECT_EQ(TrialCsv(db_).importEvents(other_, out), 4);
+  const auto a = EventDao(db_.connection()).events(trial_);
+  const auto b = EventDao(db_.connection()).events(other_);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].t_ms, b[i].t_ms);
+    EXPECT_EQ(a[i].kind, b[i].kind);
+    EXPECT_EQ(a[i].value, b[i].value);
+    EXPECT_EQ(a[i].detailJson, b[i].detailJson);
+  }
+  EXPECT_EQ(b[0].detailJson, R"({"source":"midi","note":38})");
+}
+
+TEST_F(ExportTest, AnnotationsCsvRoundTripKeepsTextWithCommasQuotesAndNewlines) {
+  const std::string out = path("annotations.csv");
+  EXPECT_EQ(TrialCsv(db_).exportAnnotations(trial_, out), 5);
+  EXPECT_EQ(TrialCsv(db_).importAnnotations(other_, out), 5);
+  EXPECT_EQ(keys(AnnotationDao(db_.connection()).annotations(other_), false),
+            keys(AnnotationDao(db_.connection()).annotations(trial_), false));
+  for (const auto& a : AnnotationDao(db_.connection()).annotations(other_)) EXPECT_EQ(a.source, "imported");
+}
+
+TEST_F(ExportTest, ExperiencesCsv) {
+  const std::string out = path("experiences.csv");
+  // Steps 0..79 create experiences 1..31 (step 20 -> 1, step 78 -> 30 ... 79/2-9 = 30).
+  EXPECT_EQ(TrialCsv(db_).exportExperiences(trial_, out), 30);
+  const CsvTable table = CsvTable::read(out);
+  EXPECT_EQ(table.header[8], "count_home");
+  EXPECT_EQ(table.header.back(), "count_start-drum");
+  // Experience 3 (created step 24) was merged into 2 at step 64.
+  const auto& three = table.rows[2];
+  EXPECT_EQ(three[0], "3");
+  EXPECT_EQ(three[1], "24");
+  EXPECT_EQ(three[5], "2");
+  EXPECT_EQ(three[6], "64");
+  EXPECT_EQ(three[7], "");
+}
+
+TEST_F(ExportTest, MalformedCsvNamesTheLineAndImportsNothing) {
+  const std::string bad = path("bad.csv");
+  writeFileBytes(bad, "tier,label,start_ms,end_ms\nturns,a,100,200\nturns,b,3x0,400\n");
+  try {
+    TrialCsv(db_).importAnnotations(other_, bad);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ": line 3: column start_ms: '3x0'"), std::string::npos) << e.what();
+  }
+  writeFileBytes(bad, "tier,label,start_ms,end_ms\nturns,a,100,200\nturns,b,300\n");
+  EXPECT_THROW(TrialCsv(db_).importAnnotations(other_, bad), std::runtime_error);
+  writeFileBytes(bad, "tier,label,start_ms\nturns,a,100\n");
+  try {
+    TrialCsv(db_).importAnnotations(other_, bad);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no column 'end_ms'"), std::string::npos) << e.what();
+  }
+  // A SQLite file is not CSV.
+  EXPECT_THROW(TrialCsv(db_).importAnnotations(other_, file_), std::runtime_error);
+  EXPECT_EQ(annotationCount(other_), 0);
+}
+
+TEST_F(ExportTest, EafRoundTripKeepsEveryAnnotation) {
+  const std::string out = path("trial.eaf");
+  EXPECT_EQ(EafFile(db_).exportTrial(trial_, out), 5);
+  const std::string xml = readFileBytes(out);
+  EXPECT_NE(xml.find("<ANNOTATION_DOCUMENT"), std::string::npos);
+  EXPECT_NE(xml.find("FORMAT=\"3.0\""), std::string::npos);
+  EXPECT_NE(xml.find("xsi:noNamespaceSchemaLocation=\"http://www.mpi.nl/tools/elan/EAFv3.0.xsd\""), std::string::npos);
+  EXPECT_NE(xml.find("TIME_UNITS=\"milliseconds\""), std::string::npos);
+  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"./study.sqlite-media/trial-" + std::to_string(trial_) + "-robot_camera.avi\""),
+            std::string::npos);
+  // HEADER before TIME_ORDER before the first TIER before LINGUISTIC_TYPE before CONSTRAINT.
+  EXPECT_LT(xml.find("<HEADER"), xml.find("<TIME_ORDER"));
+  EXPECT_LT(xml.find("<TIME_ORDER"), xml.find("<TIER"));
+  EXPECT_LT(xml.rfind("<TIER"), xml.find("<LINGUISTIC_TYPE"));
+  EXPECT_LT(xml.rfind("<LINGUISTIC_TYPE"), xml.find("<CONSTRAINT"));
+
+  const auto parsed = EafFile::parse(out);
+  std::vector<AnnotationRow> original = AnnotationDao(db_.connection()).annotations(trial_);
+  for (auto& a : original)
+    if (a.source != "proposed") a.source = "imported";
+  EXPECT_EQ(keys(parsed), keys(original));
+
+  EXPECT_EQ(EafFile(db_).importInto(other_, out), 5);
+  EXPECT_EQ(keys(AnnotationDao(db_.connection()).annotations(other_)), keys(original));
+}
+
+TEST_F(ExportTest, EafLogTiersHoldActionsFaceAndBeats) {
+  const std::string out = path("trial.eaf");
+  EafFile(db_).exportTrial(trial_, out);
+  std::vector<AnnotationRow> logs;
+  for (const auto& a : EafFile::parse(out, true))
+    if (a.source == "imported" && (a.tier == "robot actions" || a.tier == "partner face hidden" || a.tier == "beats"))
+      logs.push_back(a);
+  // Actions change every 15 steps (1.5 s): home 0-1500, hide-face 1500-3000, no-op 3000-4500,
+  // right-arm-up 4500-6000, left-arm-up 6000-7500, right-arm-down 7500-8000 (last frame 7900 + 100).
+  std::vector<std::tuple<std::string, int64_t, int64_t>> actions, beats, hidden;
+  for (const auto& a : logs) {
+    auto& target = a.tier == "robot actions" ? actions : a.tier == "beats" ? beats : hidden;
+    target.emplace_back(a.label, a.start_ms, a.end_ms);
+  }
+  std::sort(actions.begin(), actions.end(), [](auto& a, auto& b) { return std::get<1>(a) < std::get<1>(b); });
+  ASSERT_EQ(actions.size(), 6u);
+  EXPECT_EQ(actions[0], std::make_tuple(std::string("home"), int64_t(0), int64_t(1500)));
+  EXPECT_EQ(actions[1], std::make_tuple(std::string("hide-face"), int64_t(1500), int64_t(3000)));
+  EXPECT_EQ(actions[5], std::make_tuple(std::string("right-arm-down"), int64_t(7500), int64_t(8000)));
+  ASSERT_EQ(hidden.size(), 1u);
+  EXPECT_EQ(hidden[0], std::make_tuple(std::string("face hidden"), int64_t(2000), int64_t(3500)));
+  // Beats last one video frame: the video's first interval is 40 ms -> 25 fps -> 40 ms.
+  ASSERT_EQ(beats.size(), 2u);
+  EXPECT_EQ(beats[0], std::make_tuple(std::string("beat"), int64_t(1200), int64_t(1240)));
+}
+
+TEST_F(ExportTest, EafWrittenByElanImports) {
+  EXPECT_EQ(EafFile(db_).importInto(other_, kData + "coded_by_elan.eaf"), 3);
+  const auto rows = AnnotationDao(db_.connection()).annotations(other_);
+  std::multiset<AnnotationKey> expected = {
+      {"partner turns", "", "hide", 1250, 2980, "imported"},
+      {"partner turns", "", "drum & look", 4001, 6517, "imported"},
+      {"comments", "", "laughs", 4001, 6517, "imported"},  // a reference annotation takes its parent's times
+  };
+  EXPECT_EQ(keys(rows), expected);
+}
+
+TEST_F(ExportTest, MalformedEafNamesFileAndLineAndImportsNothing) {
+  const std::string bad = path("bad.eaf");
+  const std::string good = readFileBytes(kData + "coded_by_elan.eaf");
+  auto expectError = [&](const std::string& content, const std::string& needle) {
+    writeFileBytes(bad, content);
+    try {
+      EafFile(db_).importInto(other_, bad);
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  std::string missingSlot = good;
+  missingSlot.replace(missingSlot.find("TIME_SLOT_REF2=\"ts4\""), 20, "TIME_SLOT_REF2=\"ts9\"");  // line 20 (a2)
+  expectError(missingSlot, ":20: annotation a2 refers to time slot 'ts9'");
+  std::string truncated = good.substr(0, good.size() / 2);
+  expectError(truncated, "malformed XML");
+  expectError("<?xml version=\"1.0\"?><html><body/></html>", "not an ELAN .eaf file (root element <html>");
+  std::string unaligned = good;
+  unaligned.replace(unaligned.find("TIME_VALUE=\"2980\""), 17, "");
+  expectError(unaligned, "time slot ts2 has no TIME_VALUE");
+  std::string badTime = good;
+  badTime.replace(badTime.find("TIME_VALUE=\"2980\""), 17, "TIME_VALUE=\"soon\"");
+  expectError(badTime, ":9: <TIME_SLOT ts2>: TIME_VALUE 'soon'");
+  // A SQLite database is not an EAF file.
+  expectError(readFileBytes(file_), "");
+  EXPECT_EQ(annotationCount(other_), 0);
+}
+
+TEST_F(ExportTest, BorisProjectHasTheVideoAndCodedEvents) {
+  const std::string out = path("trial.boris");
+  // 6 action runs x 2 + face start/stop 2 + 2 beats + 5 annotations x 2 = 26.
+  EXPECT_EQ(BorisExport(db_).exportTrial(trial_, out), 26);
+  QFile f(QString::fromStdString(out));
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QJsonObject project = QJsonDocument::fromJson(f.readAll()).object();
+  EXPECT_EQ(project["project_format_version"].toString(), "7.0");
+  const QJsonObject observation = project["observations"].toObject()[QString("trial-%1").arg(trial_)].toObject();
+  EXPECT_EQ(observation["type"].toString(), "MEDIA");
+  const QJsonArray files = observation["file"].toObject()["1"].toArray();
+  ASSERT_EQ(files.size(), 1);
+  EXPECT_TRUE(files[0].toString().endsWith(QString("/study.sqlite-media/trial-%1-robot_camera.avi").arg(trial_)));
+  const QJsonArray events = observation["events"].toArray();
+  ASSERT_EQ(events.size(), 26);
+  double previous = -1;
+  bool sawBeat = false;
+  for (const auto& value : events) {
+    const QJsonArray e = value.toArray();
+    ASSERT_EQ(e.size(), 6);  // time_s, subject, code, modifier, comment, frame_index
+    EXPECT_GE(e[0].toDouble(), previous);
+    previous = e[0].toDouble();
+    if (e[2].toString() == "beat" && e[0].toDouble() == 1.2) {
+      sawBeat = true;
+      EXPECT_EQ(e[1].toString(), "partner");
+      EXPECT_EQ(e[5].toInt(), 19);  // video frames every 40 ms from 0: the last is 760 ms, index 19
+    }
+  }
+  EXPECT_TRUE(sawBeat);
+  bool hideFace = false;
+  for (const auto& b : project["behaviors_conf"].toObject())
+    if (b.toObject()["code"].toString() == "hide-face") hideFace = b.toObject()["type"].toString() == "State event";
+  EXPECT_TRUE(hideFace);
+}
+
+TEST_F(ExportTest, PupilGazeImportPlacesSamplesOnTheTrialClock) {
+  PupilGazeImport::Options options;
+  options.pupilTimeAtTrialStart_s = 5012.0;
+  const auto result = PupilGazeImport(db_).importInto(other_, kData + "gaze_positions.csv", options);
+  // 6 samples: one below confidence 0.6 (0.40), one before the trial start (5011.9 s).
+  EXPECT_EQ(result.imported, 4);
+  EXPECT_EQ(result.skippedLowConfidence, 1);
+  EXPECT_EQ(result.skippedBeforeStart, 1);
+  const auto gaze = EventDao(db_.connection()).events(other_, "gaze");
+  ASSERT_EQ(gaze.size(), 4u);
+  // (5012.25 - 5012) s = 250 ms; 258 ms; 1000 ms; 1500.5 ms -> 1501 (rounded).
+  EXPECT_EQ(gaze[0].t_ms, 250);
+  EXPECT_EQ(gaze[1].t_ms, 258);
+  EXPECT_EQ(gaze[2].t_ms, 1000);
+  EXPECT_EQ(gaze[3].t_ms, 1501);
+  EXPECT_DOUBLE_EQ(gaze[2].value, 0.6);
+  const QJsonObject detail = QJsonDocument::fromJson(QByteArray::fromStdString(gaze[2].detailJson)).object();
+  EXPECT_DOUBLE_EQ(detail["y"].toDouble(), 0.25);
+  EXPECT_DOUBLE_EQ(detail["confidence"].toDouble(), 0.91);
+  EXPECT_EQ(detail["world_index"].toInt(), 22);
+
+  // Round trip through the events CSV into a third trial.
+  const std::string out = path("events.csv");
+  TrialCsv(db_).exportEvents(other_, out);
+  const int64_t third = TrialDao(db_.connection()).insert({"exports", "P05", "none", "{}", 13, "{}", ""}, "");
+  EXPECT_EQ(TrialCsv(db_).importEvents(third, out), 4);
+  const auto copied = EventDao(db_.connection()).events(third, "gaze");
+  ASSERT_EQ(copied.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(copied[i].t_ms, gaze[i].t_ms);
+    EXPECT_EQ(copied[i].detailJson, gaze[i].detailJson);
+  }
+}
+
+TEST_F(ExportTest, PupilGazeUsesTheSyncEventWhenNoStartIsGiven) {
+  // The eye tracker logged Pupil time 5013.0 s at trial time 1000 ms: trial start = 5012.0 s.
+  EventDao(db_.connection()).insert(other_, 1000, "pupil_sync", 0, R"({"pupil_time_s":5013.0})");
+  const auto result = PupilGazeImport(db_).importInto(other_, kData + "gaze_positions.csv", {});
+  EXPECT_EQ(result.imported, 4);
+  EXPECT_EQ(EventDao(db_.connection()).events(other_, "gaze")[0].t_ms, 250);
+}
+
+TEST_F(ExportTest, MalformedPupilFileImportsNothing) {
+  const std::string bad = path("gaze_positions.csv");
+  writeFileBytes(bad, "gaze_timestamp,world_index,confidence,norm_pos_x,norm_pos_y\n5012.3,0,0.9,0.5,0.5\n5012.4,1,high,0.5,0.5\n");
+  PupilGazeImport::Options options;
+  options.pupilTimeAtTrialStart_s = 5012.0;
+  try {
+    PupilGazeImport(db_).importInto(other_, bad, options);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ": line 3: column confidence: 'high'"), std::string::npos) << e.what();
+  }
+  writeFileBytes(bad, "timestamp,x,y\n1,2,3\n");
+  EXPECT_THROW(PupilGazeImport(db_).importInto(other_, bad, options), std::runtime_error);
+  EXPECT_THROW(PupilGazeImport(db_).importInto(other_, bad, {}), std::runtime_error);  // no sync, no start
+  EXPECT_TRUE(EventDao(db_.connection()).events(other_, "gaze").empty());
+}
