@@ -1,0 +1,121 @@
+// Audio onset detection on drum tracks mixed from real drum-kit recordings
+// (hydrogen-data GMRockKit) with known hit times.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <QTemporaryDir>
+
+#include "devices/drum_track.h"
+#include "devices/onset_detector.h"
+
+using namespace eiha::devices;
+
+namespace {
+std::vector<double> times(const std::vector<Onset>& onsets) {
+  std::vector<double> result;
+  for (const auto& onset : onsets) result.push_back(onset.time_s);
+  return result;
+}
+bool haveKit() { return std::filesystem::exists(DrumTrackSpec{}.kitDir + "/Kick-Med.wav"); }
+}  // namespace
+
+TEST(OnsetScore, CountsMatchesWithinTheWindowOnce) {
+  // Reference 1.0, 2.0, 3.0; detected 1.02 (hit), 1.025 (second on the same hit: false),
+  // 2.05 (too late: false), 3.0 (hit): TP 2, FP 2, FN 1 -> P 0.5, R 2/3, F = 2*0.5*0.667/1.167 = 0.5714.
+  const auto score = scoreOnsets({1.0, 2.0, 3.0}, {1.02, 1.025, 2.05, 3.0});
+  EXPECT_EQ(score.truePositives, 2);
+  EXPECT_EQ(score.falsePositives, 2);
+  EXPECT_EQ(score.falseNegatives, 1);
+  EXPECT_NEAR(score.fMeasure(), 4.0 / 7.0, 1e-9);
+  EXPECT_NEAR(score.meanError_ms, 10.0, 1e-6);  // (20 + 0) / 2
+}
+
+TEST(OnsetDetector, RejectsUnknownMethodsAndBadSizes) {
+  OnsetConfig config;
+  config.method = "magic";
+  EXPECT_THROW(OnsetDetector{config}, std::invalid_argument);
+  config = {};
+  config.hopSize = 1024;  // > buffer 512
+  EXPECT_THROW(OnsetDetector{config}, std::invalid_argument);
+  EXPECT_THROW(readAudioFile("/nonexistent/drums.wav"), std::runtime_error);
+}
+
+TEST(OnsetDetector, SilenceAndNoiseGiveNoOnsets) {
+  std::vector<float> silence(44100 * 2, 0.0f);
+  OnsetDetector detector;
+  EXPECT_TRUE(detector.process(silence.data(), silence.size()).empty());
+  // Whole hops only: 88200 samples = 689 hops of 128 (88192) + 8 pending.
+  EXPECT_EQ(detector.samplesProcessed(), 88192u);
+}
+
+TEST(OnsetDetector, FMeasureOnAHeldOutDrumTrackIsAtLeast095) {
+  if (!haveKit()) GTEST_SKIP() << "hydrogen-data GMRockKit not installed";
+  // Not one of the tracks the parameters were tuned on (seeds 1-3).
+  DrumTrackSpec spec;
+  spec.seed = 7;
+  spec.duration_s = 40.0;
+  spec.tempoStart_bpm = 100.0;
+  spec.tempoEnd_bpm = 210.0;
+  spec.noiseLevel = 0.01;
+  const DrumTrack track = buildDrumTrack(spec);
+  ASSERT_GT(track.hitTimes_s.size(), 80u);
+
+  OnsetDetector detector;
+  // Feed in 10 ms blocks as a live input would, noting when each onset is reported.
+  std::vector<Onset> onsets;
+  std::vector<double> reportedAt_s;
+  const size_t block = 441;
+  for (size_t at = 0; at < track.samples.size(); at += block) {
+    const size_t count = std::min(block, track.samples.size() - at);
+    for (const auto& onset : detector.process(track.samples.data() + at, count)) {
+      onsets.push_back(onset);
+      reportedAt_s.push_back(double(at + count) / track.sampleRate);
+    }
+  }
+  const auto score = scoreOnsets(track.hitTimes_s, times(onsets));
+  // Latency: report time minus the true hit time, over the matched hits.
+  double latencySum_ms = 0.0, latencyMax_ms = 0.0;
+  int matched = 0;
+  for (size_t i = 0; i < onsets.size(); ++i) {
+    double nearest = 1e9;
+    for (double hit : track.hitTimes_s) {
+      if (std::abs(hit - onsets[i].time_s) < std::abs(nearest - onsets[i].time_s)) nearest = hit;
+    }
+    if (std::abs(nearest - onsets[i].time_s) > 0.030) continue;
+    const double latency_ms = 1000.0 * (reportedAt_s[i] - nearest);
+    latencySum_ms += latency_ms;
+    latencyMax_ms = std::max(latencyMax_ms, latency_ms);
+    ++matched;
+  }
+  std::printf(
+      "hits %zu, onsets %zu, TP %d FP %d FN %d, F %.3f, timing error %.1f ms, detection latency mean %.1f ms "
+      "max %.1f ms (10 ms blocks)\n",
+      track.hitTimes_s.size(), onsets.size(), score.truePositives, score.falsePositives, score.falseNegatives,
+      score.fMeasure(), score.meanError_ms, matched ? latencySum_ms / matched : 0.0, latencyMax_ms);
+  RecordProperty("f_measure", std::to_string(score.fMeasure()));
+  EXPECT_GE(score.fMeasure(), 0.95);
+  // Beats are reported within a few hops plus one block: well under one 10 Hz frame.
+  EXPECT_LT(latencyMax_ms, 100.0);
+}
+
+TEST(OnsetDetector, FileDetectionThroughLibsndfileMatchesTheTrack) {
+  if (!haveKit()) GTEST_SKIP() << "hydrogen-data GMRockKit not installed";
+  DrumTrackSpec spec;
+  spec.seed = 11;
+  spec.duration_s = 20.0;
+  spec.tempoStart_bpm = 140.0;
+  spec.tempoEnd_bpm = 90.0;
+  spec.noiseLevel = 0.003;
+  const DrumTrack track = buildDrumTrack(spec);
+  QTemporaryDir dir;
+  const std::string path = dir.filePath("drums.wav").toStdString();
+  writeWav(track, path);
+  const auto onsets = detectOnsetsInFile(path);
+  const auto score = scoreOnsets(track.hitTimes_s, times(onsets));
+  EXPECT_GE(score.fMeasure(), 0.95) << "TP " << score.truePositives << " FP " << score.falsePositives << " FN "
+                                    << score.falseNegatives;
+}
