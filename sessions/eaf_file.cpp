@@ -192,6 +192,8 @@ int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
 std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeLogTiers) {
   QFile file(QString::fromStdString(path));
   if (!file.open(QIODevice::ReadOnly)) throw std::runtime_error("cannot read " + path + ": " + file.errorString().toStdString());
+  if (file.peek(16) == QByteArray("SQLite format 3\0", 16))
+    throw std::runtime_error(path + " is an SQLite database, not an ELAN .eaf file");
   QXmlStreamReader xml(&file);
   auto fail = [&](const std::string& message) -> std::runtime_error {
     return std::runtime_error(path + ":" + std::to_string(xml.lineNumber()) + ": " + message);

@@ -7,7 +7,10 @@
 #include <signal.h>
 
 #include <QProcess>
+#include <QDateTime>
+#include <QFileInfo>
 #include <QProcessEnvironment>
+#include <QTest>
 #include <QTemporaryDir>
 #include <chrono>
 #include <cstdlib>
@@ -112,6 +115,51 @@ TEST(RecordingProcesses, SigkillDuringATrialLosesAtMostOneSecond) {
   // A second open finds nothing more to recover.
   sessions::Database again;
   EXPECT_EQ(again.open(db).recoveredTrials, 0);
+}
+
+TEST(RecordingProcesses, SigkillOfEihaRunLosesAtMostOneSecond) {
+  if (std::getenv(kDbVariable)) GTEST_SKIP();
+  const QString eiha = QString(EIHA_BINARY_DIR) + "/app/eiha";
+  if (!QFileInfo::exists(eiha)) GTEST_SKIP() << "build the eiha target first";
+  QTemporaryDir dir;
+  const std::string db = dir.filePath("study.sqlite").toStdString();
+  QProcess child;
+  child.start(eiha, {"run", "--real-time", "--minutes", "2", "--seed", "5", "--db", QString::fromStdString(db)});
+  ASSERT_TRUE(child.waitForStarted(10000));
+  // Wait (through a second connection) until 3 s of the trial are committed, then kill.
+  sessions::Database watcher;
+  std::optional<int64_t> trialId;
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        if (!watcher.isOpen() && !watcher.open(db).ok()) return false;
+        auto trials = sessions::TrialDao(watcher.connection()).all();
+        if (trials.empty()) return false;
+        trialId = trials[0].id;
+        return sessions::FrameDao(watcher.connection()).frameCount(*trialId) >= 30;
+      },
+      30000));
+  const std::string startedAt = sessions::TrialDao(watcher.connection()).get(*trialId).startedAt;
+  ASSERT_EQ(::kill(static_cast<pid_t>(child.processId()), SIGKILL), 0);
+  const QDateTime killedAt = QDateTime::currentDateTimeUtc();
+  ASSERT_TRUE(child.waitForFinished(10000));
+  watcher.close();
+
+  sessions::Database store;
+  const sessions::OpenResult result = store.open(db);
+  ASSERT_TRUE(result.ok()) << result.message;
+  EXPECT_EQ(result.recoveredTrials, 1);
+  EXPECT_EQ(store.integrityCheck(), "ok");
+  EXPECT_EQ(sessions::TrialDao(store.connection()).get(*trialId).status, "interrupted");
+  const auto frames = sessions::FrameDao(store.connection()).frames(*trialId);
+  ASSERT_FALSE(frames.empty());
+  // The real-time trial had reached about (kill - start) / 100 ms steps; frames up to 1 s
+  // (10 steps) before that must be there (one more step covers the start-up before step 0).
+  const int64_t elapsed_ms =
+      QDateTime::fromString(QString::fromStdString(startedAt), Qt::ISODateWithMs).msecsTo(killedAt);
+  std::cout << "eiha run killed " << elapsed_ms << " ms after the trial started, last recorded step "
+            << frames.back().step << "\n";
+  EXPECT_GE(frames.back().step, elapsed_ms / 100 - 11);
+  for (size_t i = 0; i < frames.size(); ++i) ASSERT_EQ(frames[i].step, static_cast<int64_t>(i));
 }
 
 TEST(RecordingProcesses, TwoProcessesRecordIntoOneDatabase) {

@@ -251,7 +251,7 @@ TEST_F(ExportTest, MalformedEafNamesFileAndLineAndImportsNothing) {
   badTime.replace(badTime.find("TIME_VALUE=\"2980\""), 17, "TIME_VALUE=\"soon\"");
   expectError(badTime, ":9: <TIME_SLOT ts2>: TIME_VALUE 'soon'");
   // A SQLite database is not an EAF file.
-  expectError(readFileBytes(file_), "");
+  expectError(readFileBytes(file_), "is an SQLite database, not an ELAN .eaf file");
   EXPECT_EQ(annotationCount(other_), 0);
 }
 
