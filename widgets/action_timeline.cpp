@@ -44,6 +44,21 @@ void ActionTimeline::addLearnedMarker(const LearnedMarker& marker) {
   update();
 }
 
+void ActionTimeline::setTurns(std::vector<Turn> turns) {
+  turns_ = std::move(turns);
+  update();
+}
+
+void ActionTimeline::setLearnedMarkers(std::vector<LearnedMarker> markers) {
+  markers_ = std::move(markers);
+  update();
+}
+
+void ActionTimeline::setBlocks(std::vector<ActionBlock> blocks) {
+  blocks_ = std::move(blocks);
+  update();
+}
+
 void ActionTimeline::setNow(double t_s) {
   now_s_ = t_s;
   update();

@@ -44,6 +44,12 @@ class ActionTimeline : public QWidget {
   void endAction(double t_s);
   void addTurn(const Turn& turn);
   void addLearnedMarker(const LearnedMarker& marker);
+  /// Replaces every turn (a new analysis of the trial so far).
+  void setTurns(std::vector<Turn> turns);
+  /// Replaces every learned marker.
+  void setLearnedMarkers(std::vector<LearnedMarker> markers);
+  /// Replaces every action block (explore mode: a whole recorded trial).
+  void setBlocks(std::vector<ActionBlock> blocks);
   /// Trial time "now" (the end of open blocks), seconds.
   void setNow(double t_s);
   void setTimeWindow(double start_s, double end_s);

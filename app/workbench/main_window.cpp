@@ -1,22 +1,142 @@
 #include "app/workbench/main_window.h"
 
+#include <QAction>
+#include <QCloseEvent>
+#include <QDockWidget>
 #include <QLabel>
+#include <QMenuBar>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
 
 #include "app/version.h"
+#include "app/workbench/explore_page.h"
+#include "app/workbench/live_trial_controller.h"
+#include "app/workbench/run_page.h"
+#include "app/workbench/session_browser.h"
+#include "app/workbench/trial_controls.h"
+#include "app/workbench/trial_setup_panel.h"
+#include "app/workbench/workbench_settings.h"
+#include "widgets/device_status_strip.h"
 
 namespace eiha::app {
 
+namespace {
+const char* modeKey(MainWindow::Mode mode) {
+  switch (mode) {
+    case MainWindow::Mode::Run:
+      return "run";
+    case MainWindow::Mode::Explore:
+      return "explore";
+    case MainWindow::Mode::Code:
+      return "code";
+    case MainWindow::Mode::Results:
+      return "results";
+  }
+  return "run";
+}
+
+QLabel* placeholder(const QString& text, QWidget* parent) {
+  auto* label = new QLabel(text, parent);
+  label->setAlignment(Qt::AlignCenter);
+  label->setEnabled(false);
+  return label;
+}
+}  // namespace
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName(QStringLiteral("mainWindow"));
   setWindowTitle(QString::fromLatin1(kApplicationName));
-  auto* modes = new QTabWidget(this);
-  modes->setObjectName(QStringLiteral("modes"));
-  modes->addTab(new QLabel(tr("Run a trial"), modes), tr("Run"));
-  modes->addTab(new QLabel(tr("Explore a recorded trial"), modes), tr("Explore"));
-  setCentralWidget(modes);
+  {
+    QSettings settings;
+    WorkbenchSettings::migrate(settings);
+  }
+  modes_ = new QTabWidget(this);
+  modes_->setObjectName(QStringLiteral("modes"));
+  modes_->setDocumentMode(true);
+  run_ = new RunPage(modes_);
+  explore_ = new ExplorePage(modes_);
+  modes_->addTab(run_, tr("Run"));
+  modes_->addTab(explore_, tr("Explore"));
+  modes_->addTab(placeholder(tr("Code mode: video coding of turns (planned)"), modes_), tr("Code"));
+  modes_->addTab(placeholder(tr("Results mode: per-condition statistics (planned)"), modes_), tr("Results"));
+  setCentralWidget(modes_);
+
+  statusStrip_ = new widgets::DeviceStatusStrip(this);
+  statusBar()->addPermanentWidget(statusStrip_);
+  statusStrip_->setDeviceState(QStringLiteral("simulation"), QStringLiteral("stopped"));
+  controller_ = new LiveTrialController(run_, statusStrip_, this);
+
+  // Window-wide shortcuts: the controls' actions live on the window.
+  QMenu* trialMenu = menuBar()->addMenu(tr("&Trial"));
+  TrialControls* controls = run_->controls();
+  for (QAction* action : {controls->startAction(), controls->pauseAction(), controls->stopAction()}) {
+    action->setShortcutContext(Qt::WindowShortcut);
+    addAction(action);
+    trialMenu->addAction(action);
+  }
+  QMenu* speedMenu = trialMenu->addMenu(tr("&Speed"));
+  for (QAction* action : controls->speedActions()) {
+    addAction(action);
+    speedMenu->addAction(action);
+  }
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  auto* runMode =
+      viewMenu->addAction(tr("&Run mode"), QKeySequence(Qt::CTRL | Qt::Key_F1), this, [this] { setMode(Mode::Run); });
+  auto* exploreMode = viewMenu->addAction(tr("&Explore mode"), QKeySequence(Qt::CTRL | Qt::Key_F2), this,
+                                          [this] { setMode(Mode::Explore); });
+  (void)runMode;
+  (void)exploreMode;
+  viewMenu->addSeparator();
+  for (QDockWidget* dock : run_->docks()) viewMenu->addAction(dock->toggleViewAction());
+
+  connect(controller_, &LiveTrialController::trialStarted, this, [this](qint64 id) {
+    statusBar()->showMessage(tr("Trial %1 running, recorded to %2").arg(id).arg(run_->setup()->databasePath()));
+  });
+  connect(controller_, &LiveTrialController::trialFinished, this,
+          [this](const QString& status, const QString&, qint64 id) {
+            statusBar()->showMessage(tr("Trial %1 ended (%2); its record is complete.").arg(id).arg(status));
+            explore_->browser()->refresh(run_->setup()->databasePath());
+            explore_->browser()->select(id);
+          });
+  connect(controller_, &LiveTrialController::trialFailed, this,
+          [this](const QString& message) { statusBar()->showMessage(tr("Trial failed: %1").arg(message)); });
+
+  resize(1600, 1000);
+  restoreGeometry(WorkbenchSettings::value(WorkbenchSettings::WindowGeometry).toByteArray());
+  restoreState(WorkbenchSettings::value(WorkbenchSettings::WindowState).toByteArray());
+  run_->restoreLayout();
+  explore_->splitter()->restoreState(WorkbenchSettings::value(WorkbenchSettings::ExploreSplitter).toByteArray());
+  run_->controls()->setTimeLimitMinutes(WorkbenchSettings::value(WorkbenchSettings::TimeLimitMinutes).toInt());
+  run_->controls()->setSpeed(WorkbenchSettings::value(WorkbenchSettings::Speed).toDouble());
+  const QString savedMode = WorkbenchSettings::value(WorkbenchSettings::Mode).toString();
+  for (Mode m : {Mode::Run, Mode::Explore, Mode::Code, Mode::Results})
+    if (savedMode == QLatin1String(modeKey(m))) setMode(m);
+  explore_->browser()->refresh(run_->setup()->databasePath());
   statusBar()->showMessage(tr("Ready"));
-  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::setMode(Mode mode) { modes_->setCurrentIndex(static_cast<int>(mode)); }
+
+MainWindow::Mode MainWindow::mode() const { return static_cast<Mode>(modes_->currentIndex()); }
+
+void MainWindow::saveSettings() const {
+  WorkbenchSettings::setValue(WorkbenchSettings::WindowGeometry, saveGeometry());
+  WorkbenchSettings::setValue(WorkbenchSettings::WindowState, saveState());
+  WorkbenchSettings::setValue(WorkbenchSettings::Mode, QString::fromLatin1(modeKey(mode())));
+  WorkbenchSettings::setValue(WorkbenchSettings::ExploreSplitter, explore_->splitter()->saveState());
+  WorkbenchSettings::setValue(WorkbenchSettings::TimeLimitMinutes, run_->controls()->timeLimitMinutes());
+  WorkbenchSettings::setValue(WorkbenchSettings::Speed, run_->controls()->speed());
+  run_->saveLayout();
+  run_->setup()->saveSettings();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveSettings();
+  if (controller_->isRunning()) controller_->stop();
+  QMainWindow::closeEvent(event);
 }
 
 }  // namespace eiha::app

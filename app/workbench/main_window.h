@@ -2,14 +2,48 @@
 
 #include <QMainWindow>
 
+class QTabWidget;
+
+namespace eiha::widgets {
+class DeviceStatusStrip;
+}
+
 namespace eiha::app {
 
-/// The workbench's main window: a thin shell that assembles the mode pages and
-/// dock panels. GUI thread only.
+class ExplorePage;
+class LiveTrialController;
+class RunPage;
+
+/// The workbench's main window: a thin shell that assembles the modes (Run,
+/// Explore; Code and Results are placeholders for later), the status bar
+/// and the window-wide shortcuts, and restores the window layout and last
+/// choices from the settings. GUI thread only.
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
+  enum class Mode { Run = 0, Explore = 1, Code = 2, Results = 3 };
+
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  void setMode(Mode mode);
+  Mode mode() const;
+  RunPage* runPage() const { return run_; }
+  ExplorePage* explorePage() const { return explore_; }
+  LiveTrialController* trialController() const { return controller_; }
+  widgets::DeviceStatusStrip* statusStrip() const { return statusStrip_; }
+  /// Saves geometry, dock layout, mode and the setup's choices (also done on close).
+  void saveSettings() const;
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  QTabWidget* modes_;
+  RunPage* run_;
+  ExplorePage* explore_;
+  widgets::DeviceStatusStrip* statusStrip_;
+  LiveTrialController* controller_;
 };
 
 }  // namespace eiha::app

@@ -1,0 +1,122 @@
+#include "app/workbench/live_trial_controller.h"
+
+#include "app/workbench/live_trial_worker.h"
+#include "app/workbench/run_page.h"
+#include "app/workbench/trial_controls.h"
+#include "widgets/device_status_strip.h"
+#include "widgets/experience_map_view.h"
+
+namespace eiha::app {
+
+LiveTrialController::LiveTrialController(RunPage* page, widgets::DeviceStatusStrip* status, QObject* parent)
+    : QObject(parent), page_(page), status_(status), worker_(new LiveTrialWorker()) {
+  thread_.setObjectName(QStringLiteral("trial"));
+  worker_->moveToThread(&thread_);
+  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  thread_.start();
+
+  connect(worker_, &LiveTrialWorker::started, this, [this](qint64 id) {
+    trialId_ = id;
+    emit trialStarted(id);
+  });
+  connect(worker_, &LiveTrialWorker::finished, this, [this](const QString& status, const QString& outcome, qint64 id) {
+    drain();
+    setRunning(false);
+    status_->setDeviceState(QStringLiteral("simulation"), QStringLiteral("stopped"));
+    emit trialFinished(status, outcome, id);
+  });
+  connect(worker_, &LiveTrialWorker::failed, this, [this](const QString& message) {
+    if (running_ && worker_->steps() == 0) setRunning(false);
+    emit trialFailed(message);
+  });
+
+  drainTimer_.setInterval(33);
+  connect(&drainTimer_, &QTimer::timeout, this, &LiveTrialController::drain);
+
+  TrialControls* controls = page_->controls();
+  connect(controls, &TrialControls::startRequested, this, &LiveTrialController::start);
+  connect(controls, &TrialControls::pauseToggled, this, &LiveTrialController::setPaused);
+  connect(controls, &TrialControls::stopRequested, this, &LiveTrialController::stop);
+  connect(controls, &TrialControls::speedChanged, this, &LiveTrialController::setSpeed);
+  connect(page_->setup(), &TrialSetupPanel::validityChanged, controls, &TrialControls::setStartAllowed);
+  controls->setStartAllowed(page_->setup()->isValid());
+}
+
+LiveTrialController::~LiveTrialController() {
+  // At shutdown only: wait until the worker has completed the record of a running trial.
+  QMetaObject::invokeMethod(worker_, &LiveTrialWorker::stop, Qt::BlockingQueuedConnection);
+  thread_.quit();
+  thread_.wait();
+}
+
+void LiveTrialController::start() {
+  if (running_) return;
+  const std::optional<TrialRequest> request = page_->setup()->request();
+  if (!request) return;
+  page_->setup()->saveSettings();
+  page_->clearViews();
+  stepsShown_ = 0;
+  timeShown_s_ = 0.0;
+  trialId_ = -1;
+  rateSteps_ = 0;
+  rateClock_.start();
+  setRunning(true);
+  status_->setDeviceState(QStringLiteral("simulation"), QStringLiteral("live"));
+  const double speed = page_->controls()->speed();
+  const int limit = page_->controls()->timeLimitMinutes();
+  QMetaObject::invokeMethod(
+      worker_, [worker = worker_, request = *request, speed, limit] { worker->start(request, speed, limit); },
+      Qt::QueuedConnection);
+}
+
+void LiveTrialController::setPaused(bool paused) {
+  if (!running_) return;
+  paused_ = paused;
+  page_->controls()->setState(true, paused);
+  QMetaObject::invokeMethod(
+      worker_, [worker = worker_, paused] { worker->setPaused(paused); }, Qt::QueuedConnection);
+}
+
+void LiveTrialController::stop() {
+  if (!running_) return;
+  QMetaObject::invokeMethod(worker_, &LiveTrialWorker::stop, Qt::QueuedConnection);
+}
+
+void LiveTrialController::setSpeed(double factor) {
+  QMetaObject::invokeMethod(
+      worker_, [worker = worker_, factor] { worker->setSpeed(factor); }, Qt::QueuedConnection);
+}
+
+void LiveTrialController::setRunning(bool running) {
+  running_ = running;
+  if (!running) paused_ = false;
+  page_->controls()->setState(running, paused_);
+  page_->setup()->setLocked(running);
+  if (running)
+    drainTimer_.start();
+  else
+    drainTimer_.stop();
+}
+
+void LiveTrialController::drain() {
+  LiveBatch batch = worker_->takeBatch();
+  if (!batch.hasState && batch.scores.empty() && !batch.mapChanged) return;
+  const bool hasState = batch.hasState;
+  const qint64 steps = batch.steps;
+  const double t_s = batch.t_s;
+  const qint64 experiences = static_cast<qint64>(batch.experienceCount);
+  page_->apply(batch);
+  if (!hasState) return;
+  stepsShown_ = steps;
+  timeShown_s_ = t_s;
+  page_->controls()->setElapsed(t_s);
+  status_->setExperienceCount(experiences);
+  if (rateClock_.elapsed() >= 500) {
+    status_->setStepRate((steps - rateSteps_) * 1000.0 / rateClock_.elapsed());
+    rateSteps_ = steps;
+    rateClock_.restart();
+  }
+  emit stepsShownChanged(steps);
+}
+
+}  // namespace eiha::app

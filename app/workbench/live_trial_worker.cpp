@@ -1,0 +1,294 @@
+#include "app/workbench/live_trial_worker.h"
+
+#include <QTimer>
+
+#include <opencv2/core/mat.hpp>
+
+#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_recording.h"
+#include "core/action_repertoire.h"
+#include "widgets/action_palette.h"
+
+namespace eiha::app {
+
+namespace {
+constexpr int kPublishInterval_ms = 33;  // ~30 Hz
+constexpr int kMapInterval_ms = 100;     // the map is rebuilt at most 10 times per second
+constexpr int kTick_ms = 10;             // pacing timer
+constexpr int kMaxSlice_ms = 12;         // longest stepping slice per timer event
+
+QString actionName(core::ActionId action) {
+  const auto name = core::ActionRepertoire::name(action);
+  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+}
+
+QImage toImage(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) return {};
+  return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888).copy();
+}
+}  // namespace
+
+/// The observer that turns the trial's events and experience changes into
+/// batch entries and map updates (runs inside stepFrame on the trial thread).
+/// Registered before the recorder, so that its trialEnded can store the
+/// final experience states before the recorder closes the trial.
+class LiveTrialWorker::Feed : public TrialObserver {
+ public:
+  explicit Feed(LiveTrialWorker& worker) : worker_(worker) {}
+  void trialStarted(const TrialInfo&, const core::SensorLayout&) override {}
+  void agentStepped(const core::AgentSnapshot& snapshot) override {
+    LiveBatch& batch = worker_.building_;
+    batch.scores.push_back(
+        {snapshot.t_ms / 1000.0, snapshot.attention, snapshot.hideScore, snapshot.drumScore, snapshot.reward});
+    const auto& space = worker_.trial_->agent().experiences();
+    for (const core::ExperienceChange& change : snapshot.changes) {
+      if (change.kind == core::ExperienceChange::Kind::Created) {
+        if (const core::Experience* e = space.find(change.id)) worker_.projector_.add(e->id, e->window);
+      } else {
+        worker_.projector_.remove(change.id);
+      }
+      worker_.mapDirty_ = true;
+    }
+    if (snapshot.current) worker_.mapDirty_ = true;
+  }
+  void eventHappened(const core::TrialEvent& event) override {
+    LiveBatch& batch = worker_.building_;
+    const double t_s = event.t_ms / 1000.0;
+    if (event.kind == "action_start") {
+      const auto name = core::jsonStringField(event.detail, "action");
+      const auto action = name ? core::ActionRepertoire::parse(*name) : std::nullopt;
+      batch.actions.push_back(
+          {t_s, action ? core::ActionRepertoire::index(*action) : -1, QString::fromStdString(name.value_or("?"))});
+      if (batch.actions.back().action < 0) batch.actions.back().action = 2;  // unknown: drawn as a no-op
+    } else if (event.kind == "action_end") {
+      batch.actions.push_back({t_s, -1, {}});
+    } else if (event.kind == "beat") {
+      if (event.detail.find("robot") != std::string::npos)
+        batch.robotHits.push_back(t_s);
+      else
+        batch.humanBeats.emplace_back(t_s, event.value > 0 ? event.value : 1.0);
+    }
+  }
+  void trialEnded(const TrialEnd&) override {
+    if (worker_.recording_) worker_.recording_->recordFinalExperiences(worker_.trial_->agent().experiences());
+  }
+
+ private:
+  LiveTrialWorker& worker_;
+};
+
+LiveTrialWorker::LiveTrialWorker() { qRegisterMetaType<eiha::app::TrialRequest>(); }
+
+LiveTrialWorker::~LiveTrialWorker() {
+  if (trial_ && !trial_->finished()) {
+    trial_->abort();
+    finishTrial();
+  }
+}
+
+LiveBatch LiveTrialWorker::takeBatch() {
+  std::lock_guard lock(batchMutex_);
+  LiveBatch taken = std::move(pending_);
+  pending_ = LiveBatch{};
+  return taken;
+}
+
+void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeLimitMinutes) {
+  try {
+    SimulatedTrialConfig config;
+    config.condition = request.info.condition;
+    config.parameters = request.parameters;
+    config.seed = request.info.seed;
+    config.timeLimit_s = timeLimitMinutes * 60.0;
+    config.study = request.info.study;
+    config.participant = request.info.participant;
+    config.notes = request.info.notes;
+    for (const QString& source : {request.robotCameraSource, request.eyeTrackerSource, request.drumSource})
+      if (source != QLatin1String("simulated"))
+        throw std::runtime_error("source \"" + source.toStdString() +
+                                 "\": only simulated sources can be started from the workbench in this version");
+    trial_ = std::make_unique<SimulatedTrial>(config);
+    feed_ = std::make_unique<Feed>(*this);
+    recorder_ = makeTrialRecorder(request.databasePath.toStdString());
+    recording_ = dynamic_cast<TrialRecording*>(recorder_.get());
+    trial_->addObserver(feed_.get());
+    trial_->addObserver(recorder_.get());
+    trial_->setRenderImages(true);
+    trial_->start();
+  } catch (const std::exception& error) {
+    trial_.reset();
+    recorder_.reset();
+    recording_ = nullptr;
+    emit failed(QString::fromStdString(error.what()));
+    return;
+  }
+  projector_ = ExperienceProjector();
+  speed_ = speed;
+  paused_ = false;
+  runningBefore_ms_ = 0;
+  framesAtSpeedChange_ = 0;
+  turnsSeen_ = 0;
+  learnedSeen_ = 0;
+  steps_ = 0;
+  runningClock_.start();
+  sincePublish_.start();
+  sinceMap_.start();
+  if (!timer_) {
+    timer_ = new QTimer(this);
+    timer_->setTimerType(Qt::PreciseTimer);
+    timer_->setSingleShot(true);
+    connect(timer_, &QTimer::timeout, this, &LiveTrialWorker::tick);
+  }
+  emit started(recording_ && recording_->trialId() ? *recording_->trialId() : -1);
+  scheduleNext();
+}
+
+void LiveTrialWorker::setSpeed(double speed) {
+  if (!trial_) {
+    speed_ = speed;
+    return;
+  }
+  // Restart the pacing from here so a speed change does not jump.
+  runningBefore_ms_ = 0;
+  runningClock_.restart();
+  framesAtSpeedChange_ = trial_->framesStepped();
+  speed_ = speed;
+  scheduleNext();
+}
+
+void LiveTrialWorker::setPaused(bool paused) {
+  if (!trial_ || paused == paused_) return;
+  paused_ = paused;
+  if (paused) {
+    runningBefore_ms_ += runningClock_.elapsed();
+  } else {
+    runningClock_.restart();
+    scheduleNext();
+  }
+}
+
+void LiveTrialWorker::stop() {
+  if (!trial_) return;
+  if (!trial_->finished()) trial_->abort();
+  finishTrial();
+}
+
+void LiveTrialWorker::scheduleNext() {
+  if (!timer_ || !trial_ || paused_ || trial_->finished()) return;
+  timer_->start(speed_ > 0 ? kTick_ms : 0);
+}
+
+void LiveTrialWorker::tick() {
+  if (!trial_ || paused_) return;
+  QElapsedTimer slice;
+  slice.start();
+  bool running = !trial_->finished();
+  if (speed_ > 0) {
+    // Frames due: real time elapsed x speed at 10 frames per second.
+    const double running_ms = static_cast<double>(runningBefore_ms_ + runningClock_.elapsed());
+    const auto due = framesAtSpeedChange_ + static_cast<int64_t>(running_ms * speed_ / 100.0);
+    while (running && trial_->framesStepped() < due && slice.elapsed() < kMaxSlice_ms) running = trial_->stepFrame();
+  } else {
+    while (running && slice.elapsed() < kMaxSlice_ms) running = trial_->stepFrame();
+  }
+  steps_ = trial_->framesStepped();
+  publish(!running);
+  if (!running)
+    finishTrial();
+  else
+    scheduleNext();
+}
+
+void LiveTrialWorker::publish(bool force) {
+  if (!trial_ || (!force && sincePublish_.elapsed() < kPublishInterval_ms)) return;
+  sincePublish_.restart();
+  LiveBatch& batch = building_;
+  if (trial_->started() && trial_->framesStepped() > 0) {
+    batch.hasState = true;
+    batch.steps = trial_->framesStepped();
+    batch.t_s = trial_->now_ms() / 1000.0;
+    const core::Agent& agent = trial_->agent();
+    batch.experienceCount = agent.experiences().size();
+    batch.robotCamera = toImage(trial_->robotCameraImage());
+    batch.sceneCamera = toImage(trial_->sceneImage());
+    const auto& faces = trial_->world().faces();
+    if (!faces.empty() && trial_->world().faceDetected())
+      batch.faceBox = QRectF(faces.front().x, faces.front().y, faces.front().width, faces.front().height);
+    if (const auto gaze = trial_->gazePoint()) batch.gazePoint = QPointF(gaze->x, gaze->y);
+    if (const auto box = trial_->robotFaceBox()) batch.robotFaceBox = QRectF(box->x, box->y, box->width, box->height);
+    batch.attention = trial_->world().attention();
+    const auto& raw = agent.snapshot().raw;
+    if (raw.size() >= 64) batch.gridCells.assign(raw.begin(), raw.begin() + 64);
+    batch.joints_deg = trial_->jointAngles_deg();
+    batch.currentAction = actionName(agent.executing());
+
+    if (force || (mapDirty_ && sinceMap_.elapsed() >= kMapInterval_ms)) {
+      sinceMap_.restart();
+      mapDirty_ = false;
+      batch.mapChanged = true;
+      batch.mapPoints.clear();
+      batch.mapPoints.reserve(agent.experiences().size());
+      for (const core::Experience* e : agent.experiences().experiences()) {
+        const auto at = projector_.position(e->id);
+        if (!at) continue;
+        widgets::MapPoint p;
+        p.id = e->id;
+        p.x = (*at)(0);
+        p.y = (*at)(1);
+        p.value = e->value;
+        p.mass = e->mass();
+        const auto dominant = e->dominantAction();
+        p.dominantAction = dominant ? core::ActionRepertoire::index(*dominant) : -1;
+        for (size_t a = 0; a < p.actionCounts.size(); ++a) p.actionCounts[a] = e->actionCounts[a];
+        batch.mapPoints.push_back(p);
+      }
+      batch.currentExperience = agent.experiences().current();
+      batch.neighbours.clear();
+      for (const core::Neighbour& n : agent.snapshot().neighbours) batch.neighbours.push_back(n.id);
+    }
+    // Turns and learned markers, when the analysis changed.
+    const core::TurnAnalysis& turns = trial_->turns();
+    int learned = 0;
+    for (const auto& outcome : turns.outcomes) learned += outcome.learned ? 1 : 0;
+    if (turns.robotTurns.size() != turnsSeen_ || learned != learnedSeen_) {
+      turnsSeen_ = turns.robotTurns.size();
+      learnedSeen_ = learned;
+      batch.turnsChanged = true;
+      batch.turns.clear();
+      for (const core::RobotTurn& turn : turns.robotTurns)
+        batch.turns.push_back({turn.start_ms / 1000.0, turn.end_ms / 1000.0, static_cast<int>(turn.game),
+                               turn.answer ? tr("answered") : tr("unanswered")});
+      batch.learned.clear();
+      for (int b = 0; b < core::kBehaviourCount; ++b) {
+        const core::BehaviourOutcome& outcome = turns.outcomes[static_cast<size_t>(b)];
+        if (outcome.learned && outcome.learned_ms)
+          batch.learned.push_back(
+              {*outcome.learned_ms / 1000.0, b, b == 0 ? tr("peek-a-boo learned") : tr("drumming learned")});
+      }
+    }
+  }
+  std::lock_guard lock(batchMutex_);
+  pending_.absorb(std::move(batch));
+  building_ = LiveBatch{};
+}
+
+void LiveTrialWorker::finishTrial() {
+  if (!trial_) return;
+  if (timer_) timer_->stop();
+  publish(true);
+  const TrialEnd end = trial_->end().value_or(TrialEnd{"aborted", "{}", trial_->now_ms()});
+  const qint64 trialId = recording_ && recording_->trialId() ? *recording_->trialId() : -1;
+  QString failure;
+  if (recording_) {
+    recording_->flush();
+    if (const auto problem = recording_->failure()) failure = QString::fromStdString(*problem);
+  }
+  recorder_.reset();  // writes everything queued and waits for the recorder thread
+  recording_ = nullptr;
+  trial_.reset();
+  feed_.reset();
+  if (!failure.isEmpty()) emit failed(tr("recording stopped early: %1").arg(failure));
+  emit finished(QString::fromStdString(end.status), QString::fromStdString(end.outcomeJson), trialId);
+}
+
+}  // namespace eiha::app

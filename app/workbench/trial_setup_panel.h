@@ -1,0 +1,87 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include <QJsonObject>
+#include <QStringList>
+#include <QWidget>
+
+#include "app/runtime/trial_observer.h"
+#include "core/engine_parameters.h"
+
+class QComboBox;
+class QFormLayout;
+class QLabel;
+class QLineEdit;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace eiha::app {
+
+/// Everything needed to start a trial, as the setup panel produced it.
+struct TrialRequest {
+  TrialInfo info;                           ///< study, participant, condition, parameters, seed, sources
+  eiha::core::EngineParameters parameters;  ///< validated
+  QString databasePath;                     ///< study database the trial is recorded to
+  QString robotCameraSource, eyeTrackerSource, drumSource;  ///< "simulated" or a device spec
+};
+
+/// Trial setup: study, participant pseudonym, condition preset (STM,
+/// truncated STM, no STM) with every engine parameter visible and editable,
+/// sources per device, seed and database. Values are checked as they are
+/// typed: a wrong value is named and explained (EngineParameters::validate()
+/// and the JSON reader's messages) before a trial can start. Last choices
+/// are saved to and restored from the settings. GUI thread only.
+class TrialSetupPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit TrialSetupPanel(QWidget* parent = nullptr);
+
+  /// The request when every field is valid, otherwise nullopt (and the problems are shown).
+  std::optional<TrialRequest> request();
+  /// The problems of the current values, one message per problem naming the parameter; empty when valid.
+  QStringList problems() const { return problems_; }
+  bool isValid() const { return problems_.isEmpty(); }
+  /// Sets one parameter's text by its dotted name ("stm.mem_length_s", "frame_rate_hz"); false if unknown.
+  bool setParameterText(const QString& dottedName, const QString& text);
+  QString parameterText(const QString& dottedName) const;
+  /// Selects a condition preset by name (stm, truncated, none); loads its parameters.
+  void setCondition(const QString& name);
+  QString condition() const;
+  void setDatabasePath(const QString& path);
+  QString databasePath() const;
+  void setSeed(uint64_t seed);
+  /// Saves the current choices to the settings.
+  void saveSettings() const;
+  /// Disables editing while a trial runs.
+  void setLocked(bool locked);
+  QLabel* problemLabel() const { return problemLabel_; }
+
+ signals:
+  void validityChanged(bool valid);
+
+ private:
+  void loadParameters(const eiha::core::EngineParameters& parameters);
+  eiha::core::EngineParameters parametersFromEditors(QStringList& problems) const;
+  void revalidate();
+  QJsonObject editorsToJson(QStringList& problems) const;
+
+  QLineEdit* study_;
+  QLineEdit* participant_;
+  QComboBox* condition_;
+  QLineEdit* seed_;
+  QLineEdit* database_;
+  QComboBox* robotCamera_;
+  QComboBox* eyeTracker_;
+  QComboBox* drum_;
+  QTreeWidget* parameters_;
+  QLabel* problemLabel_;
+  std::map<QString, QTreeWidgetItem*> items_;  // by dotted name
+  std::map<QString, QJsonValue::Type> types_;  // JSON type of each parameter
+  QStringList problems_;
+  bool loading_ = false;
+};
+
+}  // namespace eiha::app

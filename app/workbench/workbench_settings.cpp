@@ -1,0 +1,40 @@
+#include "app/workbench/workbench_settings.h"
+
+namespace eiha::app {
+
+const SettingKey WorkbenchSettings::WindowGeometry{"window/geometry", QByteArray()};
+const SettingKey WorkbenchSettings::WindowState{"window/state", QByteArray()};
+const SettingKey WorkbenchSettings::RunLayoutState{"run/layout", QByteArray()};
+const SettingKey WorkbenchSettings::ExploreSplitter{"explore/splitter", QByteArray()};
+const SettingKey WorkbenchSettings::Mode{"window/mode", QStringLiteral("run")};
+const SettingKey WorkbenchSettings::Study{"trial/study", QStringLiteral("pilot")};
+const SettingKey WorkbenchSettings::Participant{"trial/participant", QStringLiteral("P01")};
+const SettingKey WorkbenchSettings::Condition{"trial/condition", QStringLiteral("stm")};
+const SettingKey WorkbenchSettings::ParametersJson{"trial/parameters_json", QString()};
+const SettingKey WorkbenchSettings::Seed{"trial/seed", QStringLiteral("1")};
+const SettingKey WorkbenchSettings::RobotCameraSource{"sources/robot_camera", QStringLiteral("simulated")};
+const SettingKey WorkbenchSettings::EyeTrackerSource{"sources/eye_tracker", QStringLiteral("simulated")};
+const SettingKey WorkbenchSettings::DrumSource{"sources/drum", QStringLiteral("simulated")};
+const SettingKey WorkbenchSettings::DatabasePath{"trial/database", QString()};
+const SettingKey WorkbenchSettings::TimeLimitMinutes{"controls/time_limit_min", 10};
+const SettingKey WorkbenchSettings::Speed{"controls/speed", 1.0};
+const SettingKey WorkbenchSettings::MapColourMode{"views/map_colour_mode", QStringLiteral("value")};
+const SettingKey WorkbenchSettings::GridVisible{"views/grid_visible", true};
+
+void WorkbenchSettings::migrate(QSettings& settings) {
+  // Version 1 is the first layout of keys; later versions rename keys here.
+  if (settings.value(QStringLiteral("settings_version")).toInt() < 1)
+    settings.setValue(QStringLiteral("settings_version"), 1);
+}
+
+QVariant WorkbenchSettings::value(const SettingKey& key) {
+  QSettings settings;
+  return settings.value(QLatin1String(key.key), key.defaultValue);
+}
+
+void WorkbenchSettings::setValue(const SettingKey& key, const QVariant& value) {
+  QSettings settings;
+  settings.setValue(QLatin1String(key.key), value);
+}
+
+}  // namespace eiha::app

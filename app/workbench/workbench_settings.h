@@ -1,0 +1,51 @@
+#pragma once
+
+#include <QSettings>
+#include <QString>
+#include <QVariant>
+
+namespace eiha::app {
+
+/// One persistent setting: its key and its default, declared once in
+/// WorkbenchSettings and nowhere else.
+struct SettingKey {
+  const char* key;
+  QVariant defaultValue;
+};
+
+/// The workbench's settings, stored with QSettings under the application's
+/// organisation and name (tests point QSettings elsewhere with
+/// QSettings::setPath and their own organisation name). Every key is declared
+/// here with its default. GUI thread only.
+class WorkbenchSettings {
+ public:
+  // Window
+  static const SettingKey WindowGeometry;   ///< QByteArray, QMainWindow::saveGeometry
+  static const SettingKey WindowState;      ///< QByteArray, QMainWindow::saveState
+  static const SettingKey RunLayoutState;   ///< QByteArray, dock layout of the Run mode
+  static const SettingKey ExploreSplitter;  ///< QByteArray, splitter state of the Explore mode
+  static const SettingKey Mode;             ///< "run", "explore", "code", "results"
+  // Trial setup (last choices)
+  static const SettingKey Study;
+  static const SettingKey Participant;
+  static const SettingKey Condition;          ///< stm, truncated, none
+  static const SettingKey ParametersJson;     ///< edited parameters, JSON text ("" = the condition's preset)
+  static const SettingKey Seed;               ///< decimal text of a uint64
+  static const SettingKey RobotCameraSource;  ///< "simulated" or a camera index / video file
+  static const SettingKey EyeTrackerSource;   ///< "simulated" or "pupil:<host>:<port>"
+  static const SettingKey DrumSource;         ///< "simulated", "midi:<port>" or "audio:<device>"
+  static const SettingKey DatabasePath;       ///< "" = app::defaultDatabasePath()
+  // Controls
+  static const SettingKey TimeLimitMinutes;  ///< trial time limit, minutes (paper: 10)
+  static const SettingKey Speed;             ///< simulation speed factor: 1, 2, 5, 10 or 0 (as fast as possible)
+  // Views
+  static const SettingKey MapColourMode;  ///< "value" or "action"
+  static const SettingKey GridVisible;    ///< robot camera 8x8 grid overlay
+
+  /// Migrates keys of older versions to the current ones (version 1: nothing to rename).
+  static void migrate(QSettings& settings);
+  static QVariant value(const SettingKey& key);
+  static void setValue(const SettingKey& key, const QVariant& value);
+};
+
+}  // namespace eiha::app
