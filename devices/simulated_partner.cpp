@@ -58,6 +58,8 @@ double SimulatedPartner::clippedNormal(double mean, double sd, double lo, double
 void SimulatedPartner::setGaze(double t_s, GazeTarget target, std::vector<TrialEvent>& events) {
   if (state_.gaze == target) return;
   state_.gaze = target;
+  if (target == GazeTarget::RobotFace)  // glances away are a Poisson process while the partner watches the face
+    nextGlance_s_ = t_s - std::log(1.0 - random_.uniform()) / std::max(1e-9, parameters_.glanceRate_hz);
   events.push_back({ms(t_s), "gaze", 0.0, std::string(R"({"target":")") + gazeTargetName(target) + "\"}"});
   updateHead();
 }
@@ -156,14 +158,14 @@ void SimulatedPartner::robotActionStarted(int64_t t_ms, ActionId action) {
     if (a == ActionId::StartDrum) return Tracker::DrumStarted;
     return Tracker::Idle;
   };
-  closing_ = false;
+  bool closing = false;
   switch (tracker_) {
     case Tracker::Idle:
       tracker_ = fromIdle(action);
       break;
     case Tracker::Hidden:
       if (action == ActionId::Home)
-        closing_ = true;
+        closing = true;
       else if (action != ActionId::NoOp)
         tracker_ = fromIdle(action);
       break;
@@ -175,14 +177,22 @@ void SimulatedPartner::robotActionStarted(int64_t t_ms, ActionId action) {
       break;
     case Tracker::DrumHitting:
       if (action == ActionId::RightArmDown || action == ActionId::Home)
-        closing_ = true;
+        closing = true;
       else if (action != ActionId::DrumHit && action != ActionId::NoOp)
         tracker_ = fromIdle(action);
       break;
   }
   const bool partOfAGame = action == ActionId::NoOp || action == ActionId::Home || action == ActionId::HideFace ||
-                           isDrumAction(action) || (action == ActionId::RightArmDown && closing_);
+                           isDrumAction(action) || (action == ActionId::RightArmDown && closing);
   if (!partOfAGame) exchangeRun_ = 0;
+  // The closing movement (the reveal, the arm coming down) completes the robot's turn for
+  // the partner: a person watching knows the turn is over and reacts to it.
+  closing_ = closing;
+  if (closing) {
+    const eiha::core::Behaviour game = tracker_ == Tracker::Hidden ? Behaviour::Peekaboo : Behaviour::Drumming;
+    tracker_ = Tracker::Idle;
+    robotTurnCompleted(t, game);
+  }
 
   // Gaze follows the robot's movement.
   if (!state_.turn) {
@@ -207,10 +217,7 @@ void SimulatedPartner::robotActionEnded(int64_t t_ms, ActionId action) {
   robotAction_.reset();
   if (closing_) {
     closing_ = false;
-    const Behaviour game = tracker_ == Tracker::Hidden ? Behaviour::Peekaboo : Behaviour::Drumming;
-    tracker_ = Tracker::Idle;
     if (!state_.turn && state_.gaze == GazeTarget::RobotHand) setGaze(t, GazeTarget::RobotFace, queued_);
-    robotTurnCompleted(t, game);
   }
   (void)action;
 }

@@ -69,11 +69,12 @@ struct PartnerState {
 /// person in the room sees: the robot's movements (which action starts and
 /// ends), never the EIHA condition or the robot's internal state.
 ///
-/// Rules (docs/simulation.md): answers a completed robot peek-a-boo turn
-/// (hide-face then home) by hiding its face for 0.5-2.5 s, and a completed
-/// drumming turn (start-drum, drum-hit x n, then right-arm-down or home) by a
-/// few beats on the e-drum, after a reaction delay; does not answer when the
-/// robot starts another movement (anything but no-op or home) during the delay,
+/// Rules (docs/simulation.md): answers a robot peek-a-boo turn (hide-face,
+/// then home) by hiding its face for 0.5-2.5 s, and a drumming turn
+/// (start-drum, drum-hit x n, then right-arm-down or home) by a few beats on
+/// the e-drum, a reaction delay after the turn's closing movement (home /
+/// right-arm-down) starts; does not answer when the robot starts another
+/// movement (anything but no-op or home) during the delay,
 /// when it looks away, or when busy with its own turn; looks away when bored;
 /// offers its preferred game after a lull and switches preference.
 /// Deterministic from its seed; not thread safe (the trial thread).

@@ -60,7 +60,7 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
         case Segment::PeekabooHidden:
           if (a == ActionId::Home) {
             result.robotTurns.push_back(
-                {Behaviour::Peekaboo, actions[first].start_ms, actions[i].end_ms, first, i, {}});
+                {Behaviour::Peekaboo, actions[first].start_ms, actions[i].end_ms, first, i, actions[i].start_ms, {}});
             state = Segment::Idle;
           } else {
             breaks.push_back(actions[first].start_ms);  // unfinished turn
@@ -82,7 +82,7 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
             // another hit of the same turn
           } else if (closesDrumTurn(a)) {
             result.robotTurns.push_back(
-                {Behaviour::Drumming, actions[first].start_ms, actions[i].end_ms, first, i, {}});
+                {Behaviour::Drumming, actions[first].start_ms, actions[i].end_ms, first, i, actions[i].start_ms, {}});
             state = Segment::Idle;
           } else {
             breaks.push_back(actions[first].start_ms);
@@ -95,8 +95,8 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
   }
   // A turn still open at the end of the log is neither counted nor a break.
 
-  // 2. Answers: the first human turn of the game starting in [turn end, next
-  // significant robot action start).
+  // 2. Answers: the first human turn of the game starting in [closing action
+  // start, next significant robot action start after the turn).
   auto isSignificant = [&](size_t i, bool afterTurnEnd) {
     const ActionId a = actions[i].action;
     if (a == ActionId::NoOp) return false;
@@ -114,7 +114,7 @@ TurnAnalysis analyseTurns(const InteractionLog& log, const TurnCriterion& criter
     for (size_t k : humanOrder) {
       const HumanTurnRecord& h = log.humanTurns[k];
       if (h.game != turn.game) continue;
-      if (h.start_ms >= turn.end_ms && h.start_ms < deadline) {
+      if (h.start_ms >= turn.closing_ms && h.start_ms < deadline) {
         turn.answer = k;
         break;
       }

@@ -30,9 +30,11 @@ struct RobotTurn {
   int64_t end_ms = 0;      ///< end of its closing action (home / right-arm-down)
   size_t firstAction = 0;  ///< index into InteractionLog::actions
   size_t lastAction = 0;
+  int64_t closing_ms = 0;  ///< start of its closing action (home / right-arm-down): the turn is handed over
   /// Index into InteractionLog::humanTurns of the human turn answering it: a
-  /// turn of the same game starting at or after end_ms and before the robot's
-  /// next action that is not a no-op (or a rest home). nullopt = unanswered.
+  /// turn of the same game starting at or after closing_ms (the human may
+  /// start while the robot returns to rest) and before the robot's next action
+  /// after the turn that is not a no-op (or a rest home). nullopt = unanswered.
   std::optional<size_t> answer;
 };
 

@@ -86,17 +86,23 @@ TEST(TurnAnalysis, UnansweredTurnBreaksTheRun) {
   EXPECT_EQ(p.longestRun, 2);
 }
 
-// A human hide that starts before the robot's home ends, or after the robot has
-// started an unrelated action, is not an answer.
+// A human hide that starts before the robot's home starts (while its hands are
+// still over its face), or after the robot has started an unrelated action, is not an answer.
 TEST(TurnAnalysis, AnswerMustFallBetweenTurnEndAndNextAction) {
   LogBuilder b;
   b.act(ActionId::HideFace, 1000).act(ActionId::Home, 1000);  // turn ends at 2000
-  b.human(Behaviour::Peekaboo, 1500, 2500);                   // too early
+  b.human(Behaviour::Peekaboo, 900, 2500);                    // too early: hands still over the face
   b.act(ActionId::LeftArmUp, 1000);                           // 2000..3000
   b.human(Behaviour::Peekaboo, 3100, 4000);                   // after an unrelated action
   const TurnAnalysis r = analyseTurns(b.log);
   ASSERT_EQ(r.robotTurns.size(), 1u);
+  EXPECT_EQ(r.robotTurns[0].closing_ms, 1000);
   EXPECT_FALSE(r.robotTurns[0].answer);
+  // Starting while the robot's hands come down (during home) is an answer.
+  b.human(Behaviour::Peekaboo, 1500, 1900);
+  const TurnAnalysis again = analyseTurns(b.log);
+  ASSERT_TRUE(again.robotTurns[0].answer);
+  EXPECT_EQ(b.log.humanTurns[*again.robotTurns[0].answer].start_ms, 1500);
 }
 
 // A rest home between turns is neutral; with strayHomeIsRest = false it breaks.

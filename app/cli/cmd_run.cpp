@@ -1,0 +1,102 @@
+// eiha run: one simulated trial, headless.
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/command.h"
+#include "app/cli/options.h"
+#include "app/runtime/experiment.h"
+#include "app/runtime/outcome.h"
+
+namespace eiha::cli {
+namespace {
+
+const char* kUsage =
+    "Usage: eiha run [--condition stm|truncated|none|FILE.json] [--minutes M] [--seed S]\n"
+    "                [--perception truth|real] [--db FILE] [--events FILE.csv]\n"
+    "                [--real-time] [--keep-going]";
+
+// ---- Options: declared here, in one place. Real device sources add their flags
+// ---- to declareOptions() and build their FrameSource objects in extraSources().
+void declareOptions(Options& options) {
+  options.value("condition", "engine preset: stm (4 s memory), truncated (1 s), none (no STM), or a JSON file", "stm")
+      .value("minutes", "time limit of the trial in minutes", "10")
+      .value("seed", "seed of the trial (agent, partner and sensor noise derive from it)", "1")
+      .value("perception", "truth: face/beat/gaze from the simulation; real: Haar detector on the rendered camera",
+             "truth")
+      .value("db", "record the trial into this study database (SQLite)")
+      .flag("real-time", "pace the trial with the wall clock (10 Hz) instead of running as fast as possible")
+      .value("events", "write every trial event to this CSV file (t_ms,kind,value,detail)")
+      .flag("keep-going", "run to the time limit even when both behaviours are learned");
+}
+
+/// Live sources whose variables override the simulated ones (none yet).
+std::vector<std::shared_ptr<eiha::devices::FrameSource>> extraSources(const Options& options) {
+  (void)options;
+  return {};
+}
+// ---- end of options
+
+/// Writes every event as a CSV row; the detail JSON is quoted.
+class EventCsvWriter : public eiha::app::TrialObserver {
+ public:
+  explicit EventCsvWriter(const std::string& path) : out_(path), path_(path) {
+    if (!out_) throw std::runtime_error("cannot write " + path);
+    out_ << "t_ms,kind,value,detail\n";
+  }
+  void trialStarted(const eiha::app::TrialInfo&, const eiha::core::SensorLayout&) override {}
+  void agentStepped(const eiha::core::AgentSnapshot&) override {}
+  void eventHappened(const eiha::core::TrialEvent& e) override {
+    std::string detail;
+    for (char c : e.detail) detail += c == '"' ? std::string("\"\"") : std::string(1, c);
+    out_ << e.t_ms << "," << e.kind << "," << e.value << ",\"" << detail << "\"\n";
+  }
+  void trialEnded(const eiha::app::TrialEnd&) override {
+    out_.flush();
+    if (!out_) throw std::runtime_error("cannot write " + path_);
+  }
+
+ private:
+  std::ofstream out_;
+  std::string path_;
+};
+
+eiha::devices::SimPerception perceptionOf(const std::string& text) {
+  if (text == "truth") return eiha::devices::SimPerception::Truth;
+  if (text == "real") return eiha::devices::SimPerception::Real;
+  throw UsageError("--perception must be truth or real (got '" + text + "')");
+}
+
+int runCommand(const std::vector<std::string>& args) {
+  Options options;
+  declareOptions(options);
+  if (!options.parse(args, kUsage)) return 0;
+  const double minutes = options.getDouble("minutes");
+  if (!(minutes > 0)) throw UsageError("--minutes must be > 0 (got " + options.get("minutes") + ")");
+  const long long seed = std::stoll(options.get("seed"));
+  if (seed < 0) throw UsageError("--seed must be >= 0 (got " + options.get("seed") + ")");
+
+  eiha::app::SimulatedTrialConfig config = eiha::app::trialConfigFor(
+      options.get("condition"), static_cast<uint64_t>(seed), minutes, perceptionOf(options.get("perception")));
+  config.extraSources = extraSources(options);
+  config.realTime = options.has("real-time") || !config.extraSources.empty();
+  config.stopWhenBothLearned = !options.has("keep-going");
+  std::unique_ptr<EventCsvWriter> eventCsv;
+  std::vector<eiha::app::TrialObserver*> observers;
+  if (const auto path = options.optional("events")) {
+    eventCsv = std::make_unique<EventCsvWriter>(*path);
+    observers.push_back(eventCsv.get());
+  }
+  const eiha::app::TrialResult result = eiha::app::runTrial(config, options.optional("db").value_or(""), observers);
+  std::cout << eiha::app::formatTrialSummary(result);
+  return 0;
+}
+
+const CommandRegistration kRegistration{
+    {"run", "one simulated trial (condition, minutes, seed); prints the outcome", runCommand}};
+
+}  // namespace
+}  // namespace eiha::cli

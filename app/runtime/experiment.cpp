@@ -1,0 +1,105 @@
+#include "app/runtime/experiment.h"
+
+#include <QString>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "app/runtime/parameters_json.h"
+#include "app/runtime/trial_recording.h"
+
+namespace eiha::app {
+
+SimulatedTrialConfig trialConfigFor(const std::string& condition, uint64_t seed, double minutes,
+                                    eiha::devices::SimPerception perception) {
+  SimulatedTrialConfig config;
+  config.parameters = loadPreset(QString::fromStdString(condition));
+  const auto names = eiha::core::EngineParameters::presetNames();
+  config.condition = std::find(names.begin(), names.end(), condition) != names.end() ? condition : "custom";
+  config.seed = seed;
+  config.timeLimit_s = minutes * 60.0;
+  config.sensors.perception = perception;
+  return config;
+}
+
+TrialResult runTrial(const SimulatedTrialConfig& config, const std::string& dbPath,
+                     const std::vector<TrialObserver*>& observers) {
+  SimulatedTrial trial(config);
+  std::unique_ptr<TrialObserver> recorder;
+  if (!dbPath.empty()) {
+    recorder = makeTrialRecorder(dbPath);
+    trial.addObserver(recorder.get());
+  }
+  for (TrialObserver* o : observers) trial.addObserver(o);
+  if (auto* recording = dynamic_cast<TrialRecording*>(recorder.get()))
+    trial.setBeforeEnd(
+        [recording](const SimulatedTrial& t) { recording->recordFinalExperiences(t.agent().experiences()); });
+  trial.runToEnd();
+  const TrialEnd& end = *trial.end();
+  TrialResult result;
+  result.condition = config.condition;
+  result.seed = config.seed;
+  result.status = end.status;
+  result.outcomeJson = end.outcomeJson;
+  result.outcomes = trial.turns().outcomes;
+  result.steps = trial.agent().steps();
+  result.experiences = trial.agent().experiences().size();
+  result.duration_s = static_cast<double>(end.endedAt_ms) / 1000.0;
+  if (auto* recording = dynamic_cast<TrialRecording*>(recorder.get())) {
+    result.trialId = recording->trialId();
+    if (!recording->flush() || recording->failure())
+      throw std::runtime_error("recording into " + dbPath +
+                               " failed: " + recording->failure().value_or("unknown error"));
+  }
+  return result;
+}
+
+ExperimentResults runExperiment(const ExperimentConfig& config) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  ExperimentResults results;
+  results.config = config;
+  std::vector<SimulatedTrialConfig> configs;
+  for (const std::string& condition : config.conditions) {
+    for (int i = 0; i < config.trials; ++i) {
+      SimulatedTrialConfig c = trialConfigFor(condition, eiha::core::deriveSeed(config.seed, static_cast<uint64_t>(i)),
+                                              config.minutes, config.perception);
+      c.partner = config.partner;
+      c.condition = condition;
+      configs.push_back(std::move(c));
+    }
+  }
+  results.trials.resize(configs.size());
+  std::atomic<size_t> next{0};
+  std::mutex progressMutex;
+  int done = 0;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (size_t i = next++; i < configs.size(); i = next++) {
+      try {
+        TrialResult r = runTrial(configs[i], config.dbPath);
+        r.trial = static_cast<int>(i % static_cast<size_t>(config.trials));
+        results.trials[i] = std::move(r);
+      } catch (...) {
+        std::lock_guard lock(progressMutex);
+        if (!failure) failure = std::current_exception();
+        next = configs.size();
+        return;
+      }
+      std::lock_guard lock(progressMutex);
+      ++done;
+      if (config.progress) config.progress(done, static_cast<int>(configs.size()));
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(config.jobs, static_cast<int>(configs.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  results.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  return results;
+}
+
+}  // namespace eiha::app

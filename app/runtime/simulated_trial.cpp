@@ -1,0 +1,139 @@
+#include "app/runtime/simulated_trial.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "app/runtime/parameters_json.h"
+#include "devices/action_library.h"
+
+namespace eiha::app {
+
+namespace {
+constexpr int64_t kFrame_ms = 100;  // the 10 Hz control loop
+
+std::string compact(const QJsonObject& o) { return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString(); }
+}  // namespace
+
+SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(config)) {
+  if (config_.parameters.frameRate_hz != 10.0)
+    throw std::invalid_argument("simulated trial: the simulation runs at 10 Hz (frame_rate_hz is " +
+                                std::to_string(config_.parameters.frameRate_hz) + ")");
+  agent_ = std::make_unique<eiha::core::Agent>(config_.parameters, eiha::core::deriveSeed(config_.seed, 0));
+  world_ = std::make_unique<eiha::devices::SimulatedWorld>(eiha::devices::ActionLibrary::load(), config_.partner,
+                                                           config_.sensors, eiha::core::deriveSeed(config_.seed, 1));
+  frame_values_.values.assign(agent_->layout().size(), eiha::core::SensorimotorFrame::missing());
+
+  info_.study = config_.study;
+  info_.participant = config_.participant;
+  info_.condition = config_.condition;
+  info_.parametersJson = compact(parametersToJson(config_.parameters));
+  info_.seed = config_.seed;
+  QJsonObject sources;
+  QJsonObject simulation;
+  simulation["perception"] = config_.sensors.perception == eiha::devices::SimPerception::Real ? "real" : "truth";
+  simulation["partner"] = "simulated trained partner (docs/simulation.md)";
+  simulation["time_limit_s"] = config_.timeLimit_s;
+  sources["simulation"] = simulation;
+  QJsonArray extra;
+  for (const auto& source : config_.extraSources) extra.append(QString::fromStdString(source->name()));
+  sources["extra"] = extra;
+  sources["real_time"] = config_.realTime;
+  info_.sourcesJson = compact(sources);
+  info_.notes = config_.notes;
+}
+
+SimulatedTrial::~SimulatedTrial() = default;
+
+void SimulatedTrial::addObserver(TrialObserver* observer) {
+  if (observer) observers_.push_back(observer);
+}
+
+void SimulatedTrial::start() {
+  if (started_) return;
+  started_ = true;
+  wallStart_ = std::chrono::steady_clock::now();
+  for (TrialObserver* o : observers_) o->trialStarted(info_, agent_->layout());
+}
+
+void SimulatedTrial::publish(const eiha::core::TrialEvent& event) {
+  events_.push_back(event);
+  log_.add(event);
+  if (event.kind == "partner_hide_start" || event.kind == "partner_drum_start") humanTurnStarted_ = true;
+  for (TrialObserver* o : observers_) o->eventHappened(event);
+}
+
+bool SimulatedTrial::stepFrame() {
+  if (end_) return false;
+  start();
+  const int64_t t = frame_ * kFrame_ms;
+  lastFrame_ms_ = t;
+
+  // Sensors: the simulation, then real sources on top.
+  scratch_.clear();
+  std::fill(frame_values_.values.begin(), frame_values_.values.end(), eiha::core::SensorimotorFrame::missing());
+  frame_values_.t_ms = t;
+  world_->sample(t, agent_->layout(), frame_values_, scratch_);
+  for (const auto& source : config_.extraSources) source->sample(t, agent_->layout(), frame_values_, scratch_);
+  for (const auto& e : scratch_) publish(e);
+
+  // The agent.
+  const bool idle = world_->robot().actionFinished();
+  const std::optional<eiha::core::ActionId> chosen = agent_->step(frame_values_, idle);
+  for (TrialObserver* o : observers_) o->agentStepped(agent_->snapshot());
+  if (chosen) {
+    scratch_.clear();
+    world_->startAction(t, *chosen, scratch_);
+    for (const auto& e : scratch_) publish(e);
+  }
+  if (world_->rendersImages()) {
+    for (TrialObserver* o : observers_) {
+      if (!world_->robotCameraImage().empty()) o->videoFrame("robot_camera", t, world_->robotCameraImage());
+      if (!world_->sceneImage().empty()) o->videoFrame("scene_camera", t, world_->sceneImage());
+    }
+  }
+  ++frame_;
+
+  if (humanTurnStarted_) {
+    humanTurnStarted_ = false;
+    checkCriterion();
+  }
+  if (config_.stopWhenBothLearned && turns_.allLearned()) {
+    finish("complete");
+  } else if (static_cast<double>(t) >= config_.timeLimit_s * 1000.0 - 0.5) {
+    finish("complete");
+  }
+  return !end_;
+}
+
+void SimulatedTrial::checkCriterion() {
+  turns_ = eiha::core::analyseTurns(log_.closedAt(lastFrame_ms_), config_.criterion);
+}
+
+void SimulatedTrial::finish(const std::string& status) {
+  if (end_) return;
+  start();
+  checkCriterion();
+  TrialEnd end;
+  end.status = status;
+  end.outcomeJson = eiha::core::outcomeJson(turns_);
+  end.endedAt_ms = lastFrame_ms_;
+  if (beforeEnd_) beforeEnd_(*this);
+  end_ = end;
+  for (TrialObserver* o : observers_) o->trialEnded(end);
+}
+
+void SimulatedTrial::abort() { finish("aborted"); }
+
+TrialEnd SimulatedTrial::runToEnd() {
+  start();
+  while (stepFrame()) {
+    if (config_.realTime) std::this_thread::sleep_until(wallStart_ + std::chrono::milliseconds(frame_ * kFrame_ms));
+  }
+  return *end_;
+}
+
+}  // namespace eiha::app

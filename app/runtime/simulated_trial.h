@@ -1,0 +1,128 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "app/runtime/trial_observer.h"
+#include "core/agent.h"
+#include "core/analysis/interaction_log.h"
+#include "core/analysis/turn_analysis.h"
+#include "core/engine_parameters.h"
+#include "devices/frame_source.h"
+#include "devices/sim_world.h"
+
+namespace eiha::app {
+
+/// Everything that defines one simulated trial. Plain data.
+struct SimulatedTrialConfig {
+  std::string condition = "stm";  ///< preset name, or "custom"
+  eiha::core::EngineParameters parameters = *eiha::core::EngineParameters::preset("stm");
+  uint64_t seed = 1;           ///< the one seed of the trial (agent, partner, sensor noise derive from it)
+  double timeLimit_s = 600.0;  ///< the paper's 10 minutes
+  bool stopWhenBothLearned = true;
+  eiha::devices::SimulatedPartnerParameters partner;
+  eiha::devices::SimSensorParameters sensors;
+  eiha::core::TurnCriterion criterion;
+  /// Real sources (camera, eye tracker, drum): sampled after the simulation each
+  /// frame, so their variables override the simulated ones.
+  std::vector<std::shared_ptr<eiha::devices::FrameSource>> extraSources;
+  /// runToEnd() paces frames with the wall clock (10 Hz) instead of running as fast as possible.
+  bool realTime = false;
+  std::string study = "simulation";
+  std::string participant = "simulated-partner";
+  std::string notes;
+};
+
+/// One trial of the paper's experiment in simulation: owns the simulated world
+/// (SimulatedICub, SimulatedPartner and their sensors) and the EIHA agent, and
+/// steps them on a virtual 10 Hz clock, deterministically from one seed.
+///
+/// Per frame at t = 100 ms * k: the world advances to t and is sampled, extra
+/// sources override their variables, events go to the observers
+/// (eventHappened), the agent steps (agentStepped), a chosen action starts on
+/// the robot (action_start event), rendered camera images go out
+/// (videoFrame), and the learning criterion is checked. The trial ends when
+/// both behaviours are learned (if stopWhenBothLearned) or at the time limit;
+/// trialEnded carries the outcome JSON from the turn analysis.
+///
+/// Thread affinity: one thread (the GUI thread when it drives stepFrame from a
+/// timer, or a worker); observers are called on that thread.
+class SimulatedTrial {
+ public:
+  /// Loads the action definitions from the resources; throws std::runtime_error
+  /// (missing resources, invalid parameters, face cascade missing in real perception).
+  explicit SimulatedTrial(SimulatedTrialConfig config);
+  ~SimulatedTrial();
+
+  /// Adds an observer (not owned; must outlive the trial). Call before start().
+  void addObserver(TrialObserver* observer);
+  /// Called once just before trialEnded goes out (e.g. to record the final experience space).
+  void setBeforeEnd(std::function<void(const SimulatedTrial&)> hook) { beforeEnd_ = std::move(hook); }
+  /// Sends trialStarted. Called by the first stepFrame() if not called before.
+  void start();
+  /// Advances one 10 Hz frame. Returns false once the trial has ended.
+  bool stepFrame();
+  /// Steps until the end (pacing with the wall clock in real-time mode) and returns how it ended.
+  TrialEnd runToEnd();
+  /// Ends the trial now with status "aborted" (no-op when already ended).
+  void abort();
+
+  bool started() const { return started_; }
+  bool finished() const { return end_.has_value(); }
+  const std::optional<TrialEnd>& end() const { return end_; }
+  /// Session time of the last frame, ms.
+  int64_t now_ms() const { return lastFrame_ms_; }
+  int64_t framesStepped() const { return frame_; }
+  const TrialInfo& info() const { return info_; }
+  const SimulatedTrialConfig& config() const { return config_; }
+  /// The turn analysis as of the last check (updated when a human turn starts and at the end).
+  const eiha::core::TurnAnalysis& turns() const { return turns_; }
+  /// Every event so far, in order.
+  const std::vector<eiha::core::TrialEvent>& events() const { return events_; }
+
+  // For views (valid after the first frame).
+  const eiha::core::Agent& agent() const { return *agent_; }
+  const eiha::devices::SimulatedWorld& world() const { return *world_; }
+  /// Renders full-resolution camera images every frame (and sends videoFrame) from now on.
+  void setRenderImages(bool on) { world_->setRenderImages(on); }
+  const cv::Mat& robotCameraImage() const { return world_->robotCameraImage(); }
+  const cv::Mat& sceneImage() const { return world_->sceneImage(); }
+  /// Gaze point and robot-face box in 640 x 480 scene pixels.
+  std::optional<cv::Point2d> gazePoint() const { return world_->sceneGeometry().gaze; }
+  std::optional<cv::Rect> robotFaceBox() const { return world_->sceneGeometry().robotFaceBox; }
+  /// 38 joint angles, degrees, SensorLayout joint order.
+  std::vector<double> jointAngles_deg() const { return world_->robot().jointAngles_deg(); }
+  std::optional<eiha::core::ActionId> currentAction() const { return world_->robot().currentAction(); }
+
+ private:
+  void publish(const eiha::core::TrialEvent& event);
+  void finish(const std::string& status);
+  void checkCriterion();
+
+  SimulatedTrialConfig config_;
+  TrialInfo info_;
+  std::unique_ptr<eiha::core::Agent> agent_;
+  std::unique_ptr<eiha::devices::SimulatedWorld> world_;
+  std::vector<TrialObserver*> observers_;
+  eiha::core::SensorimotorFrame frame_values_;
+  std::vector<eiha::core::TrialEvent> scratch_;
+  std::vector<eiha::core::TrialEvent> events_;
+  eiha::core::InteractionLogBuilder log_;
+  eiha::core::TurnAnalysis turns_;
+  bool started_ = false;
+  bool humanTurnStarted_ = false;
+  int64_t frame_ = 0;
+  int64_t lastFrame_ms_ = 0;
+  std::optional<TrialEnd> end_;
+  std::chrono::steady_clock::time_point wallStart_;
+  std::function<void(const SimulatedTrial&)> beforeEnd_;
+};
+
+}  // namespace eiha::app
