@@ -86,10 +86,12 @@ void BM_BareInsertsSameRows(benchmark::State& state) {
       eiha::sessions::execOrThrow(db.connection(),
                                   "INSERT INTO trial(id, started_at) VALUES (1, '2026-01-01T00:00:00.000Z')");
       QSqlQuery frame(db.connection()), neighbour(db.connection()), event(db.connection());
-      frame.prepare("INSERT INTO frame(trial_id, step, t_ms, raw, quantised, action, reward, attention, hide_score, "
-                    "drum_score) VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-      neighbour.prepare("INSERT INTO neighbour(trial_id, step, rank, experience_id, distance, value, mass) "
-                        "VALUES (1, ?, ?, ?, ?, ?, ?)");
+      frame.prepare(
+          "INSERT INTO frame(trial_id, step, t_ms, raw, quantised, action, reward, attention, hide_score, "
+          "drum_score) VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      neighbour.prepare(
+          "INSERT INTO neighbour(trial_id, step, rank, experience_id, distance, value, mass) "
+          "VALUES (1, ?, ?, ?, ?, ?, ?)");
       event.prepare("INSERT INTO event(trial_id, t_ms, kind, value, detail) VALUES (1, ?, 'beat', 0.5, '{}')");
       std::vector<float> raw(107);
       for (const auto& s : snapshots) {

@@ -83,9 +83,8 @@ int64_t BorisExport::exportTrial(int64_t trialId, const std::string& path) {
   QJsonObject behaviorsConf;
   int index = 0;
   for (const auto& [code, type] : behaviours) {
-    QJsonObject b{{"type", qs(type)}, {"key", ""},        {"code", qs(code)},   {"description", ""},
-                  {"color", ""},      {"category", ""},   {"modifiers", ""},    {"excluded", ""},
-                  {"coding map", ""}};
+    QJsonObject b{{"type", qs(type)}, {"key", ""},       {"code", qs(code)}, {"description", ""}, {"color", ""},
+                  {"category", ""},   {"modifiers", ""}, {"excluded", ""},   {"coding map", ""}};
     behaviorsConf[QString::number(index++)] = b;
   }
   QJsonObject subjectsConf;
@@ -113,21 +112,23 @@ int64_t BorisExport::exportTrial(int64_t trialId, const std::string& path) {
     hasAudio[absolute] = false;
   }
   const double offset_s = frameTimes.empty() ? 0.0 : frameTimes.front() / 1000.0;
-  QJsonObject observation{
-      {"file", files},
-      {"type", "MEDIA"},
-      {"date", qs(trial.startedAt)},
-      {"description", qs("EIHA trial " + std::to_string(trialId) + ", study " + trial.study + ", participant " +
-                         trial.participant + ", condition " + trial.condition)},
-      {"time offset", offset_s},
-      {"events", eventArray},
-      {"observation time interval", QJsonArray{0, 0}},
-      {"independent_variables", QJsonObject{}},
-      {"visualize_spectrogram", false},
-      {"visualize_waveform", false},
-      {"close_behaviors_between_videos", false},
-      {"media_info", QJsonObject{{"length", length}, {"fps", fps}, {"hasVideo", hasVideo}, {"hasAudio", hasAudio},
-                                 {"offset", QJsonObject{{"1", 0.0}}}}}};
+  QJsonObject observation{{"file", files},
+                          {"type", "MEDIA"},
+                          {"date", qs(trial.startedAt)},
+                          {"description", qs("EIHA trial " + std::to_string(trialId) + ", study " + trial.study +
+                                             ", participant " + trial.participant + ", condition " + trial.condition)},
+                          {"time offset", offset_s},
+                          {"events", eventArray},
+                          {"observation time interval", QJsonArray{0, 0}},
+                          {"independent_variables", QJsonObject{}},
+                          {"visualize_spectrogram", false},
+                          {"visualize_waveform", false},
+                          {"close_behaviors_between_videos", false},
+                          {"media_info", QJsonObject{{"length", length},
+                                                     {"fps", fps},
+                                                     {"hasVideo", hasVideo},
+                                                     {"hasAudio", hasAudio},
+                                                     {"offset", QJsonObject{{"1", 0.0}}}}}};
   QJsonObject project{{"time_format", "hh:mm:ss"},
                       {"project_date", QDateTime::currentDateTime().toString(Qt::ISODate)},
                       {"project_name", qs(trial.study.empty() ? "EIHA trials" : trial.study)},
@@ -142,7 +143,8 @@ int64_t BorisExport::exportTrial(int64_t trialId, const std::string& path) {
                       {"behaviors_coding_map", QJsonArray{}},
                       {"converters", QJsonObject{}}};
   QSaveFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::WriteOnly)) throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
+  if (!file.open(QIODevice::WriteOnly))
+    throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
   file.write(QJsonDocument(project).toJson(QJsonDocument::Indented));
   if (!file.commit()) throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
   return static_cast<int64_t>(coded.size());

@@ -21,7 +21,8 @@ size_t CsvTable::requireColumn(const std::string& name, const std::string& file)
 
 CsvTable CsvTable::read(const std::string& path) {
   QFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::ReadOnly)) throw std::runtime_error("cannot read " + path + ": " + file.errorString().toStdString());
+  if (!file.open(QIODevice::ReadOnly))
+    throw std::runtime_error("cannot read " + path + ": " + file.errorString().toStdString());
   const QByteArray bytes = file.readAll();
   if (bytes.contains('\0')) throw std::runtime_error(path + " is not a CSV text file (it contains binary data)");
   std::string text = bytes.toStdString();
@@ -42,8 +43,9 @@ CsvTable CsvTable::read(const std::string& path) {
         table.header = record;
       } else {
         if (record.size() != table.header.size())
-          throw std::runtime_error(path + ": line " + std::to_string(recordLine) + ": " + std::to_string(record.size()) +
-                                   " fields, the header has " + std::to_string(table.header.size()));
+          throw std::runtime_error(path + ": line " + std::to_string(recordLine) + ": " +
+                                   std::to_string(record.size()) + " fields, the header has " +
+                                   std::to_string(table.header.size()));
         table.rows.push_back(record);
         table.rowLines.push_back(recordLine);
       }
@@ -125,7 +127,8 @@ int64_t CsvTable::parseInteger(const std::string& text, const std::string& file,
 
 void CsvTable::write(const std::string& path) const {
   QSaveFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::WriteOnly)) throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
+  if (!file.open(QIODevice::WriteOnly))
+    throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
   auto writeRecord = [&](const std::vector<std::string>& record) {
     std::string line;
     for (size_t i = 0; i < record.size(); ++i) line += (i ? "," : "") + quote(record[i]);

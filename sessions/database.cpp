@@ -39,8 +39,7 @@ std::optional<std::string> headerProblem(const std::string& path) {
 
 std::string mediaDirectoryFor(const std::string& databasePath) { return databasePath + "-media"; }
 
-Database::Database()
-    : connectionName_(QString("eiha.sessions.%1").arg(connectionCounter.fetch_add(1))) {}
+Database::Database() : connectionName_(QString("eiha.sessions.%1").arg(connectionCounter.fetch_add(1))) {}
 
 Database::~Database() { close(); }
 
@@ -169,8 +168,8 @@ int Database::recoverInterruptedTrials() {
   while (running.next()) {
     const std::string token = running.value(1).toString().toStdString();
     if (!token.empty() && RecorderLock::isHeld(path_, token)) continue;  // still being recorded
-    stale.push_back({running.value(0).toLongLong(), token,
-                     QDateTime::fromString(running.value(2).toString(), Qt::ISODateWithMs)});
+    stale.push_back(
+        {running.value(0).toLongLong(), token, QDateTime::fromString(running.value(2).toString(), Qt::ISODateWithMs)});
   }
   for (const Stale& trial : stale) {
     QSqlQuery last(db_);

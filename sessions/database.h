@@ -32,8 +32,8 @@ struct OpenResult {
   SchemaOutcome outcome = SchemaOutcome::Failed;
   int fromVersion = 0;
   int toVersion = 0;
-  std::string message;       ///< names the file and what is wrong; empty on success
-  int recoveredTrials = 0;   ///< trials marked interrupted by this open
+  std::string message;      ///< names the file and what is wrong; empty on success
+  int recoveredTrials = 0;  ///< trials marked interrupted by this open
   bool ok() const { return outcome != SchemaOutcome::Failed && outcome != SchemaOutcome::NewerIncompatible; }
 };
 

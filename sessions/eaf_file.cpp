@@ -10,9 +10,9 @@
 #include <QXmlStreamWriter>
 #include <cstring>
 #include <map>
-#include <tuple>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "sessions/annotation_dao.h"
 #include "sessions/event_dao.h"
@@ -92,14 +92,16 @@ int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
   }
 
   QSaveFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::WriteOnly)) throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
+  if (!file.open(QIODevice::WriteOnly))
+    throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
   QXmlStreamWriter xml(&file);
   xml.setAutoFormatting(true);
   xml.writeStartDocument("1.0");
   xml.writeStartElement("ANNOTATION_DOCUMENT");
   xml.writeAttribute("AUTHOR", "EIHA Workbench");
-  xml.writeAttribute("DATE", QDateTime::currentDateTime().toOffsetFromUtc(QDateTime::currentDateTime().offsetFromUtc())
-                                 .toString(Qt::ISODate));
+  xml.writeAttribute(
+      "DATE",
+      QDateTime::currentDateTime().toOffsetFromUtc(QDateTime::currentDateTime().offsetFromUtc()).toString(Qt::ISODate));
   xml.writeAttribute("FORMAT", "3.0");
   xml.writeAttribute("VERSION", "3.0");
   xml.writeAttribute("xmlns:xsi", "http://www.w3.org/2001/XMLSchema-instance");
@@ -173,8 +175,10 @@ int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
     xml.writeEndElement();
   }
   const std::pair<const char*, const char*> constraints[] = {
-      {"Time_Subdivision", "Time subdivision of parent annotation's time interval, no time gaps allowed within this interval"},
-      {"Symbolic_Subdivision", "Symbolic subdivision of a parent annotation. Annotations refering to the same parent are ordered"},
+      {"Time_Subdivision",
+       "Time subdivision of parent annotation's time interval, no time gaps allowed within this interval"},
+      {"Symbolic_Subdivision",
+       "Symbolic subdivision of a parent annotation. Annotations refering to the same parent are ordered"},
       {"Symbolic_Association", "1-1 association with a parent annotation"},
       {"Included_In", "Time alignable annotations within the parent annotation's time interval, gaps are allowed"}};
   for (const auto& [stereotype, description] : constraints) {
@@ -185,13 +189,15 @@ int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
   }
   xml.writeEndElement();  // ANNOTATION_DOCUMENT
   xml.writeEndDocument();
-  if (xml.hasError() || !file.commit()) throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
+  if (xml.hasError() || !file.commit())
+    throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
   return annotationCount;
 }
 
 std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeLogTiers) {
   QFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::ReadOnly)) throw std::runtime_error("cannot read " + path + ": " + file.errorString().toStdString());
+  if (!file.open(QIODevice::ReadOnly))
+    throw std::runtime_error("cannot read " + path + ": " + file.errorString().toStdString());
   if (file.peek(16) == QByteArray("SQLite format 3\0", 16))
     throw std::runtime_error(path + " is an SQLite database, not an ELAN .eaf file");
   QXmlStreamReader xml(&file);
@@ -214,7 +220,8 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
       const auto attr = [&](const char* a) { return xml.attributes().value(a).toString().toStdString(); };
       if (!sawRoot) {
         if (name != "ANNOTATION_DOCUMENT")
-          throw fail("not an ELAN .eaf file (root element <" + name.toStdString() + ">, expected <ANNOTATION_DOCUMENT>)");
+          throw fail("not an ELAN .eaf file (root element <" + name.toStdString() +
+                     ">, expected <ANNOTATION_DOCUMENT>)");
         sawRoot = true;
         continue;
       }
@@ -227,7 +234,8 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
         } else {
           bool ok = false;
           const qlonglong t = value.toLongLong(&ok);
-          if (!ok || t < 0) throw fail("<TIME_SLOT " + id + ">: TIME_VALUE '" + value.toStdString() + "' is not a time in ms");
+          if (!ok || t < 0)
+            throw fail("<TIME_SLOT " + id + ">: TIME_VALUE '" + value.toStdString() + "' is not a time in ms");
           timeSlots[id] = t;
         }
       } else if (name == "TIER") {
@@ -237,12 +245,20 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
         tierAnnotator = attr("ANNOTATOR");
       } else if (name == "ALIGNABLE_ANNOTATION" || name == "REF_ANNOTATION") {
         if (tierId.empty()) throw fail("<" + name.toStdString() + "> outside a <TIER>");
-        Pending p{tierId, tierType, tierAnnotator, attr("ANNOTATION_ID"), attr("TIME_SLOT_REF1"), attr("TIME_SLOT_REF2"),
-                  attr("ANNOTATION_REF"), "", xml.lineNumber()};
+        Pending p{tierId,
+                  tierType,
+                  tierAnnotator,
+                  attr("ANNOTATION_ID"),
+                  attr("TIME_SLOT_REF1"),
+                  attr("TIME_SLOT_REF2"),
+                  attr("ANNOTATION_REF"),
+                  "",
+                  xml.lineNumber()};
         if (p.id.empty()) throw fail("<" + name.toStdString() + "> without ANNOTATION_ID");
         if (name == "ALIGNABLE_ANNOTATION" && (p.ref1.empty() || p.ref2.empty()))
           throw fail("<ALIGNABLE_ANNOTATION " + p.id + "> without TIME_SLOT_REF1/TIME_SLOT_REF2");
-        if (name == "REF_ANNOTATION" && p.parentRef.empty()) throw fail("<REF_ANNOTATION " + p.id + "> without ANNOTATION_REF");
+        if (name == "REF_ANNOTATION" && p.parentRef.empty())
+          throw fail("<REF_ANNOTATION " + p.id + "> without ANNOTATION_REF");
         pending.push_back(p);
         current = &pending.back();
       } else if (name == "ANNOTATION_VALUE") {
@@ -281,8 +297,8 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
     if (p.type == kLogType && !includeLogTiers) continue;
     auto it = times.find(p.id);
     if (it == times.end())
-      throw std::runtime_error(path + ":" + std::to_string(p.line) + ": annotation " + p.id + " refers to annotation '" +
-                               p.parentRef + "' that does not exist");
+      throw std::runtime_error(path + ":" + std::to_string(p.line) + ": annotation " + p.id +
+                               " refers to annotation '" + p.parentRef + "' that does not exist");
     AnnotationRow a;
     a.start_ms = it->second.first;
     a.end_ms = it->second.second;

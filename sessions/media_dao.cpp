@@ -12,7 +12,8 @@ MediaDao::MediaDao(QSqlDatabase& db) : db_(db), insertFrame_(db) {
 
 int64_t MediaDao::insert(const MediaRow& m) {
   QSqlQuery q(db_);
-  q.prepare("INSERT INTO media(trial_id, kind, path, mime_type, width, height, nominal_fps) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  q.prepare(
+      "INSERT INTO media(trial_id, kind, path, mime_type, width, height, nominal_fps) VALUES (?, ?, ?, ?, ?, ?, ?)");
   q.addBindValue(qlonglong(m.trialId));
   q.addBindValue(qs(m.kind));
   q.addBindValue(qs(m.path));
@@ -43,7 +44,9 @@ void MediaDao::insertFrame(int64_t mediaId, int64_t index, int64_t t_ms) {
 
 std::vector<MediaRow> MediaDao::media(int64_t trialId) {
   QSqlQuery q(db_);
-  q.prepare("SELECT id, trial_id, kind, path, mime_type, width, height, nominal_fps FROM media WHERE trial_id = ? ORDER BY id");
+  q.prepare(
+      "SELECT id, trial_id, kind, path, mime_type, width, height, nominal_fps FROM media WHERE trial_id = ? ORDER BY "
+      "id");
   q.addBindValue(qlonglong(trialId));
   execOrThrow(q, "reading media");
   std::vector<MediaRow> rows;

@@ -47,7 +47,8 @@ PupilGazeImport::Result PupilGazeImport::importInto(int64_t trialId, const std::
     const double gy = CsvTable::parseNumber(r[y], path, line, "norm_pos_y");
     std::optional<int64_t> w;
     if (world && !r[*world].empty()) w = CsvTable::parseInteger(r[*world], path, line, "world_index");
-    if (!std::isfinite(t)) throw std::runtime_error(path + ": line " + std::to_string(line) + ": gaze_timestamp is not finite");
+    if (!std::isfinite(t))
+      throw std::runtime_error(path + ": line " + std::to_string(line) + ": gaze_timestamp is not finite");
     if (c < options.minConfidence || std::isnan(c)) {
       ++result.skippedLowConfidence;
       continue;

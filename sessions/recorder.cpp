@@ -218,7 +218,8 @@ void Recorder::run() {
       mediaFrames.push_back({&track, track.nextIndex++, video->t_ms});
       ++added.videoFrames;
     }
-    const bool ending = std::any_of(batch.begin(), batch.end(), [](const Item& i) { return std::holds_alternative<EndItem>(i); });
+    const bool ending =
+        std::any_of(batch.begin(), batch.end(), [](const Item& i) { return std::holds_alternative<EndItem>(i); });
     if (ending) {
       for (auto& [kind, track] : w.tracks) {
         if (track->first) {  // a single frame: any rate will do
@@ -280,10 +281,9 @@ void Recorder::run() {
         if (snap.created) w.experiences->insertCreated(w.trialId, *snap.created, snap.step, snap.reward);
         int rank = 0;
         for (const core::Neighbour& n : snap.neighbours) {
-          w.frames->insertNeighbour(w.trialId, {snap.step, rank++, n.id, n.distance, n.value,
-                                                static_cast<int64_t>(n.mass)});
-          w.experiences->updateState(w.trialId, n.id, n.value, static_cast<int64_t>(n.mass), n.actionCounts,
-                                     snap.step);
+          w.frames->insertNeighbour(w.trialId,
+                                    {snap.step, rank++, n.id, n.distance, n.value, static_cast<int64_t>(n.mass)});
+          w.experiences->updateState(w.trialId, n.id, n.value, static_cast<int64_t>(n.mass), n.actionCounts, snap.step);
           ++added.neighbours;
         }
       } else if (auto* e = std::get_if<EventItem>(&item)) {

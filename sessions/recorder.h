@@ -111,9 +111,9 @@ class Recorder {
   const std::string path_;
   const Options options_;
 
-  mutable std::mutex mutex_;  // guards everything below
-  std::condition_variable wake_;   // recorder thread waits on it
-  std::condition_variable done_;   // flush() and startTrial() wait on it
+  mutable std::mutex mutex_;      // guards everything below
+  std::condition_variable wake_;  // recorder thread waits on it
+  std::condition_variable done_;  // flush() and startTrial() wait on it
   std::deque<Item> queue_;
   bool stopping_ = false;
   uint64_t enqueued_ = 0;   // items queued so far

@@ -11,8 +11,8 @@ std::string actionCountsToJson(const ActionCounts& counts) {
   std::string json = "{";
   for (core::ActionId action : core::ActionRepertoire::all()) {
     if (json.size() > 1) json += ", ";
-    json += "\"" + std::string(core::ActionRepertoire::name(action)) + "\": " +
-            std::to_string(counts[core::ActionRepertoire::index(action)]);
+    json += "\"" + std::string(core::ActionRepertoire::name(action)) +
+            "\": " + std::to_string(counts[core::ActionRepertoire::index(action)]);
   }
   return json + "}";
 }

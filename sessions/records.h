@@ -17,7 +17,7 @@ struct TrialStart {
   std::string condition;       ///< stm, truncated, none, custom
   std::string parametersJson;  ///< every engine parameter, JSON object text
   uint64_t seed = 0;
-  std::string sourcesJson;     ///< devices or simulation, JSON object text
+  std::string sourcesJson;  ///< devices or simulation, JSON object text
   std::string notes;
 };
 
@@ -45,17 +45,17 @@ struct TrialRow {
 /// A trial with the counts `eiha trials` shows.
 struct TrialSummary {
   TrialRow trial;
-  int64_t steps = 0;                    ///< frames recorded
-  std::optional<int64_t> duration_ms;   ///< ended_at - started_at, or the last frame's t_ms
+  int64_t steps = 0;                   ///< frames recorded
+  std::optional<int64_t> duration_ms;  ///< ended_at - started_at, or the last frame's t_ms
 };
 
 /// One row of `frame`: the agent's state at one 10 Hz step.
 struct FrameRow {
   int64_t step = 0;
   int64_t t_ms = 0;
-  std::vector<float> raw;           ///< per variable in layout order (NaN = missing)
-  std::vector<uint8_t> quantised;   ///< bin per variable
-  std::string action;               ///< executing action's name
+  std::vector<float> raw;          ///< per variable in layout order (NaN = missing)
+  std::vector<uint8_t> quantised;  ///< bin per variable
+  std::string action;              ///< executing action's name
   double reward = 0, attention = 0, hideScore = 0, drumScore = 0;
   std::optional<int64_t> experienceId;         ///< created at this step
   std::optional<int64_t> currentExperienceId;  ///< the robot's current experience
@@ -116,7 +116,7 @@ struct AnnotationRow {
   std::string label;
   int64_t start_ms = 0;
   int64_t end_ms = 0;
-  std::string source = "manual";  ///< manual, proposed, imported
+  std::string source = "manual";      ///< manual, proposed, imported
   std::string createdAt, modifiedAt;  ///< ISO 8601 UTC (filled in by the DAO when empty)
 };
 

@@ -16,11 +16,16 @@ namespace eiha::sessions {
 
 const char* schemaOutcomeName(SchemaOutcome outcome) {
   switch (outcome) {
-    case SchemaOutcome::Created: return "created";
-    case SchemaOutcome::Current: return "current";
-    case SchemaOutcome::Upgraded: return "upgraded";
-    case SchemaOutcome::NewerIncompatible: return "newer-incompatible";
-    case SchemaOutcome::Failed: return "failed";
+    case SchemaOutcome::Created:
+      return "created";
+    case SchemaOutcome::Current:
+      return "current";
+    case SchemaOutcome::Upgraded:
+      return "upgraded";
+    case SchemaOutcome::NewerIncompatible:
+      return "newer-incompatible";
+    case SchemaOutcome::Failed:
+      return "failed";
   }
   return "failed";
 }
@@ -65,11 +70,19 @@ std::vector<std::string> SchemaManager::splitStatements(const std::string& scrip
     const char next = i + 1 < script.size() ? script[i + 1] : '\0';
     switch (state) {
       case State::Normal:
-        if (c == '\'') state = State::Single;
-        else if (c == '"') state = State::Double;
-        else if (c == '-' && next == '-') { state = State::LineComment; ++i; continue; }
-        else if (c == '/' && next == '*') { state = State::BlockComment; ++i; continue; }
-        else if (c == ';') {
+        if (c == '\'')
+          state = State::Single;
+        else if (c == '"')
+          state = State::Double;
+        else if (c == '-' && next == '-') {
+          state = State::LineComment;
+          ++i;
+          continue;
+        } else if (c == '/' && next == '*') {
+          state = State::BlockComment;
+          ++i;
+          continue;
+        } else if (c == ';') {
           auto first = current.find_first_not_of(" \t\r\n");
           if (first != std::string::npos) statements.push_back(current.substr(first));
           current.clear();
@@ -86,10 +99,17 @@ std::vector<std::string> SchemaManager::splitStatements(const std::string& scrip
         if (c == '"') state = State::Normal;
         break;
       case State::LineComment:
-        if (c == '\n') { state = State::Normal; current += c; }
+        if (c == '\n') {
+          state = State::Normal;
+          current += c;
+        }
         break;
       case State::BlockComment:
-        if (c == '*' && next == '/') { state = State::Normal; ++i; current += ' '; }
+        if (c == '*' && next == '/') {
+          state = State::Normal;
+          ++i;
+          current += ' ';
+        }
         break;
     }
   }
@@ -143,8 +163,8 @@ SchemaResult SchemaManager::upgrade(QSqlDatabase& db) const {
         ++statementNumber;
         QSqlQuery query(db);
         if (!query.exec(QString::fromStdString(statement)))
-          throw std::runtime_error("statement " + std::to_string(statementNumber) + " failed: " +
-                                   query.lastError().text().toStdString());
+          throw std::runtime_error("statement " + std::to_string(statementNumber) +
+                                   " failed: " + query.lastError().text().toStdString());
       }
       execOrThrow(db, "PRAGMA user_version = " + std::to_string(migration.version));
       QSqlQuery record(db);
@@ -162,8 +182,8 @@ SchemaResult SchemaManager::upgrade(QSqlDatabase& db) const {
       qCInfo(lc_sessions) << "applied schema migration" << migration.version << migration.name.c_str();
     } catch (const std::exception& error) {
       result.outcome = SchemaOutcome::Failed;
-      result.message = "schema migration " + std::to_string(migration.version) + " (" + migration.name +
-                       "): " + error.what();
+      result.message =
+          "schema migration " + std::to_string(migration.version) + " (" + migration.name + "): " + error.what();
       // Earlier migrations of this call stay applied (each has its own transaction).
       try {
         result.toVersion = version(db);

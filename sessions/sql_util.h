@@ -41,8 +41,10 @@ namespace eiha::sessions {
 template <typename T>
 QVariant toVariant(const std::optional<T>& value) {
   if (!value) return QVariant();
-  if constexpr (std::is_same_v<T, std::string>) return QString::fromStdString(*value);
-  else return QVariant::fromValue(*value);
+  if constexpr (std::is_same_v<T, std::string>)
+    return QString::fromStdString(*value);
+  else
+    return QVariant::fromValue(*value);
 }
 inline std::optional<int64_t> optionalInt(const QVariant& v) {
   return v.isNull() ? std::nullopt : std::optional<int64_t>(v.toLongLong());

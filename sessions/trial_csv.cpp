@@ -25,9 +25,10 @@ int64_t TrialCsv::exportFrames(int64_t trialId, const std::string& path) {
   table.header = {"step", "t_ms", "action", "reward", "attention", "hide_score", "drum_score", "experience_id"};
   for (const auto& v : layout.variables()) table.header.push_back(v.name);
   for (const FrameRow& f : FrameDao(db_.connection()).frames(trialId)) {
-    std::vector<std::string> row = {std::to_string(f.step),      std::to_string(f.t_ms),          f.action,
-                                    CsvTable::number(f.reward),  CsvTable::number(f.attention),   CsvTable::number(f.hideScore),
-                                    CsvTable::number(f.drumScore), optionalText(f.experienceId)};
+    std::vector<std::string> row = {
+        std::to_string(f.step),        std::to_string(f.t_ms),        f.action,
+        CsvTable::number(f.reward),    CsvTable::number(f.attention), CsvTable::number(f.hideScore),
+        CsvTable::number(f.drumScore), optionalText(f.experienceId)};
     for (size_t v = 0; v < layout.size(); ++v) row.push_back(v < f.raw.size() ? CsvTable::number(f.raw[v]) : "");
     table.rows.push_back(std::move(row));
   }
@@ -59,12 +60,14 @@ int64_t TrialCsv::exportAnnotations(int64_t trialId, const std::string& path) {
 int64_t TrialCsv::exportExperiences(int64_t trialId, const std::string& path) {
   TrialDao(db_.connection()).get(trialId);
   CsvTable table;
-  table.header = {"id", "created_step", "value", "value_step", "mass", "merged_into", "merged_at_step", "forgotten_at_step"};
+  table.header = {"id",   "created_step", "value",          "value_step",
+                  "mass", "merged_into",  "merged_at_step", "forgotten_at_step"};
   for (core::ActionId action : core::ActionRepertoire::all())
     table.header.push_back("count_" + std::string(core::ActionRepertoire::name(action)));
   for (const ExperienceRow& e : ExperienceDao(db_.connection()).experiences(trialId)) {
-    std::vector<std::string> row = {std::to_string(e.id),         std::to_string(e.createdStep), CsvTable::number(e.value),
-                                    std::to_string(e.valueStep),  std::to_string(e.mass),        optionalText(e.mergedInto),
+    std::vector<std::string> row = {std::to_string(e.id),         std::to_string(e.createdStep),
+                                    CsvTable::number(e.value),    std::to_string(e.valueStep),
+                                    std::to_string(e.mass),       optionalText(e.mergedInto),
                                     optionalText(e.mergedAtStep), optionalText(e.forgottenAtStep)};
     for (uint32_t count : e.actionCounts) row.push_back(std::to_string(count));
     table.rows.push_back(std::move(row));

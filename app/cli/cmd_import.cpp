@@ -58,7 +58,8 @@ int importCommand(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration kRegistration{{"import", "read ELAN .eaf / CSV annotations, CSV events or Pupil gaze into a trial", importCommand}};
+const CommandRegistration kRegistration{
+    {"import", "read ELAN .eaf / CSV annotations, CSV events or Pupil gaze into a trial", importCommand}};
 
 }  // namespace
 }  // namespace eiha::cli

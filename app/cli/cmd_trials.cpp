@@ -54,23 +54,26 @@ int trialsCommand(const std::vector<std::string>& args) {
   sessions::Database db;
   const sessions::OpenResult opened = db.openOrThrow(dbPath);
   if (opened.recoveredTrials > 0)
-    std::cerr << "eiha trials: " << opened.recoveredTrials << " trial(s) whose recording stopped in a crash marked interrupted\n";
+    std::cerr << "eiha trials: " << opened.recoveredTrials
+              << " trial(s) whose recording stopped in a crash marked interrupted\n";
   const auto study = options.optional("study");
   std::vector<sessions::TrialSummary> trials;
   for (auto& t : sessions::TrialDao(db.connection()).summaries())
     if (!study || t.trial.study == *study) trials.push_back(std::move(t));
   if (options.has("json")) {
     for (const auto& t : trials) {
-      QJsonObject row{{"id", static_cast<qint64>(t.trial.id)},
-                      {"study", QString::fromStdString(t.trial.study)},
-                      {"participant", QString::fromStdString(t.trial.participant)},
-                      {"condition", QString::fromStdString(t.trial.condition)},
-                      {"status", QString::fromStdString(t.trial.status)},
-                      {"duration_ms", t.duration_ms ? QJsonValue(static_cast<qint64>(*t.duration_ms)) : QJsonValue()},
-                      {"steps", static_cast<qint64>(t.steps)},
-                      {"outcome", t.trial.outcomeJson
-                                      ? QJsonValue(QJsonDocument::fromJson(QByteArray::fromStdString(*t.trial.outcomeJson)).object())
-                                      : QJsonValue()}};
+      QJsonObject row{
+          {"id", static_cast<qint64>(t.trial.id)},
+          {"study", QString::fromStdString(t.trial.study)},
+          {"participant", QString::fromStdString(t.trial.participant)},
+          {"condition", QString::fromStdString(t.trial.condition)},
+          {"status", QString::fromStdString(t.trial.status)},
+          {"duration_ms", t.duration_ms ? QJsonValue(static_cast<qint64>(*t.duration_ms)) : QJsonValue()},
+          {"steps", static_cast<qint64>(t.steps)},
+          {"outcome",
+           t.trial.outcomeJson
+               ? QJsonValue(QJsonDocument::fromJson(QByteArray::fromStdString(*t.trial.outcomeJson)).object())
+               : QJsonValue()}};
       std::cout << QJsonDocument(row).toJson(QJsonDocument::Compact).toStdString() << "\n";
     }
     return 0;
@@ -86,7 +89,8 @@ int trialsCommand(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration kRegistration{{"trials", "list the trials of a study database (status, duration, steps, outcome)", trialsCommand}};
+const CommandRegistration kRegistration{
+    {"trials", "list the trials of a study database (status, duration, steps, outcome)", trialsCommand}};
 
 }  // namespace
 }  // namespace eiha::cli

@@ -6,12 +6,12 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
-#include <QProcess>
 #include <QDateTime>
 #include <QFileInfo>
+#include <QProcess>
 #include <QProcessEnvironment>
-#include <QTest>
 #include <QTemporaryDir>
+#include <QTest>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>

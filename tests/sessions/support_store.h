@@ -2,8 +2,8 @@
 // Fixtures shared by the sessions tests: a fresh temporary folder per test and
 // small SQL helpers that read the database through their own connection.
 
-#include <QTemporaryDir>
 #include <gtest/gtest.h>
+#include <QTemporaryDir>
 #include <string>
 
 #include "sessions/database.h"

@@ -15,7 +15,7 @@ namespace eiha::testing {
 inline double syntheticRaw(const core::SensorLayout& layout, int64_t step, size_t v) {
   const auto& var = layout[v];
   const int k = static_cast<int>((step * 7 + static_cast<int64_t>(v) * 13) % 16);  // 0..15
-  return var.lo + (var.hi - var.lo) * (k / 16.0);  // k/16 is exact in binary
+  return var.lo + (var.hi - var.lo) * (k / 16.0);                                  // k/16 is exact in binary
 }
 
 /// Bin of syntheticRaw with 8 equal bins: floor(k/16 * 8) = k / 2.

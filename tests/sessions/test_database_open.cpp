@@ -64,8 +64,8 @@ TEST_F(DatabaseOpenTest, NewFileIsCreatedOwnerOnlyWithWalAndForeignKeys) {
   EXPECT_EQ(scalar(db, "PRAGMA journal_mode").toString(), "wal");
   EXPECT_EQ(scalar(db, "PRAGMA foreign_keys").toInt(), 1);
   EXPECT_EQ(scalar(db, "SELECT name FROM schema_migration WHERE version = 1").toString(), "initial");
-  for (const char* table : {"trial", "sensor", "frame", "neighbour", "experience", "event", "media", "media_frame",
-                            "annotation"})
+  for (const char* table :
+       {"trial", "sensor", "frame", "neighbour", "experience", "event", "media", "media_frame", "annotation"})
     EXPECT_EQ(scalar(db, std::string("SELECT count(*) FROM sqlite_master WHERE type='table' AND name='") + table + "'")
                   .toInt(),
               1)
@@ -77,7 +77,10 @@ TEST_F(DatabaseOpenTest, NewFileIsCreatedOwnerOnlyWithWalAndForeignKeys) {
 
 TEST_F(DatabaseOpenTest, ReopeningIsCurrent) {
   const std::string file = path("study.sqlite");
-  { Database db; ASSERT_EQ(db.open(file).outcome, SchemaOutcome::Created); }
+  {
+    Database db;
+    ASSERT_EQ(db.open(file).outcome, SchemaOutcome::Created);
+  }
   Database db;
   const OpenResult result = db.open(file);
   EXPECT_EQ(result.outcome, SchemaOutcome::Current);

@@ -69,7 +69,9 @@ class ExportTest : public eiha::testing::StoreTest {
     annotations.insert({0, trial_, "", "notes", "comma, and\nnewline", 100, 7001, "manual", "", ""});
     annotations.insert({0, trial_, "analysis", "turns", "turn", 1400, 3100, "proposed", "", ""});
   }
-  int64_t annotationCount(int64_t trial) { return static_cast<int64_t>(AnnotationDao(db_.connection()).annotations(trial).size()); }
+  int64_t annotationCount(int64_t trial) {
+    return static_cast<int64_t>(AnnotationDao(db_.connection()).annotations(trial).size());
+  }
 
   SensorLayout layout_ = SensorLayout::paperDefault();
   std::string file_;
@@ -170,8 +172,9 @@ TEST_F(ExportTest, EafRoundTripKeepsEveryAnnotation) {
   EXPECT_NE(xml.find("FORMAT=\"3.0\""), std::string::npos);
   EXPECT_NE(xml.find("xsi:noNamespaceSchemaLocation=\"http://www.mpi.nl/tools/elan/EAFv3.0.xsd\""), std::string::npos);
   EXPECT_NE(xml.find("TIME_UNITS=\"milliseconds\""), std::string::npos);
-  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"./study.sqlite-media/trial-" + std::to_string(trial_) + "-robot_camera.avi\""),
-            std::string::npos);
+  EXPECT_NE(
+      xml.find("RELATIVE_MEDIA_URL=\"./study.sqlite-media/trial-" + std::to_string(trial_) + "-robot_camera.avi\""),
+      std::string::npos);
   // HEADER before TIME_ORDER before the first TIER before LINGUISTIC_TYPE before CONSTRAINT.
   EXPECT_LT(xml.find("<HEADER"), xml.find("<TIME_ORDER"));
   EXPECT_LT(xml.find("<TIME_ORDER"), xml.find("<TIER"));
@@ -334,7 +337,9 @@ TEST_F(ExportTest, PupilGazeUsesTheSyncEventWhenNoStartIsGiven) {
 
 TEST_F(ExportTest, MalformedPupilFileImportsNothing) {
   const std::string bad = path("gaze_positions.csv");
-  writeFileBytes(bad, "gaze_timestamp,world_index,confidence,norm_pos_x,norm_pos_y\n5012.3,0,0.9,0.5,0.5\n5012.4,1,high,0.5,0.5\n");
+  writeFileBytes(
+      bad,
+      "gaze_timestamp,world_index,confidence,norm_pos_x,norm_pos_y\n5012.3,0,0.9,0.5,0.5\n5012.4,1,high,0.5,0.5\n");
   PupilGazeImport::Options options;
   options.pupilTimeAtTrialStart_s = 5012.0;
   try {

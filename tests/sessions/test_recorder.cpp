@@ -36,8 +36,13 @@ namespace {
 class RecorderTest : public eiha::testing::StoreTest {
  protected:
   SensorLayout layout_ = SensorLayout::paperDefault();
-  TrialStart start_{"turn-taking", "P07", "stm", R"({"experience":{"horizon":20}})", 18446744073709551557ull,
-                    R"({"robot":"simulated"})", "first session"};
+  TrialStart start_{"turn-taking",
+                    "P07",
+                    "stm",
+                    R"({"experience":{"horizon":20}})",
+                    18446744073709551557ull,
+                    R"({"robot":"simulated"})",
+                    "first session"};
 };
 
 void recordSteps(Recorder& recorder, const SensorLayout& layout, int64_t from, int64_t to) {
@@ -65,7 +70,10 @@ TEST_F(RecorderTest, RecordsACompleteTrial) {
     live.actionCounts[9] = 4;
     final.push_back(live);
     recorder.finalExperiences(final);
-    recorder.endTrial({"complete", R"({"peekaboo":{"learned":true,"learning_time_s":3.5},"drumming":{"learned":false,"learning_time_s":null}})", 12000});
+    recorder.endTrial(
+        {"complete",
+         R"({"peekaboo":{"learned":true,"learning_time_s":3.5},"drumming":{"learned":false,"learning_time_s":null}})",
+         12000});
     ASSERT_TRUE(recorder.flush());
     EXPECT_FALSE(recorder.failure());
     EXPECT_EQ(recorder.stats().frames, 120);
@@ -112,8 +120,8 @@ TEST_F(RecorderTest, RecordsACompleteTrial) {
   EXPECT_DOUBLE_EQ(rows[31].hideScore, 0.75);
   EXPECT_DOUBLE_EQ(rows[31].drumScore, 1.0 / 5.0 - 0.5);
   EXPECT_FALSE(rows[31].experienceId);
-  EXPECT_EQ(rows[30].experienceId, 6);     // 30/2 - 9
-  EXPECT_EQ(rows[30].chosenAction, "no-op");  // step 30 is a multiple of 15
+  EXPECT_EQ(rows[30].experienceId, 6);            // 30/2 - 9
+  EXPECT_EQ(rows[30].chosenAction, "no-op");      // step 30 is a multiple of 15
   EXPECT_EQ(rows[105].action, "right-arm-wave");  // 105/15 = 7
 
   // Neighbours: steps 64..119 with 3 each.
