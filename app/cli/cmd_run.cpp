@@ -8,6 +8,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/options.h"
+#include "app/runtime/device_sources.h"
 #include "app/runtime/experiment.h"
 #include "app/runtime/outcome.h"
 
@@ -31,12 +32,30 @@ void declareOptions(Options& options) {
       .flag("real-time", "pace the trial with the wall clock (10 Hz) instead of running as fast as possible")
       .value("events", "write every trial event to this CSV file (t_ms,kind,value,detail)")
       .flag("keep-going", "run to the time limit even when both behaviours are learned");
+  // Real devices (app/runtime/device_sources.h); anything not given stays simulated.
+  options.value("camera", "real camera: device INDEX, video FILE or stream URL (face_detected, image_00..63)")
+      .value("eye-tracker", "real eye tracker: pupil://HOST[:PORT] (Pupil Capture, attention)")
+      .value("gaze-csv", "replayed eye tracker: Pupil Player gaze_positions.csv[,SCENE_VIDEO] (attention)")
+      .value("drum", "real drum: midi:PORT_NAME, audio:DEVICE or file:PATH (beat_detected)");
 }
 
-/// Live sources whose variables override the simulated ones (none yet).
+/// The real devices of this run (null when none); they send trial markers to the eye tracker.
+/// (Owned by the trial's extra sources, which keep the devices running until the trial config goes.)
+std::weak_ptr<eiha::app::DeviceSources> g_devices;
+
+/// Live sources whose variables override the simulated ones.
 std::vector<std::shared_ptr<eiha::devices::FrameSource>> extraSources(const Options& options) {
-  (void)options;
-  return {};
+  eiha::app::DeviceSourceSpec spec{options.optional("camera"), options.optional("eye-tracker"),
+                                   options.optional("gaze-csv"), options.optional("drum")};
+  if (!spec.any()) return {};
+  std::shared_ptr<eiha::app::DeviceSources> devices;
+  try {
+    devices = std::make_shared<eiha::app::DeviceSources>(spec);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+  g_devices = devices;
+  return eiha::app::DeviceSources::sharedFrameSources(devices);
 }
 // ---- end of options
 
@@ -86,6 +105,7 @@ int runCommand(const std::vector<std::string>& args) {
   config.stopWhenBothLearned = !options.has("keep-going");
   std::unique_ptr<EventCsvWriter> eventCsv;
   std::vector<eiha::app::TrialObserver*> observers;
+  if (auto devices = g_devices.lock()) observers.push_back(devices->markerObserver());  // real devices: Pupil annotations
   if (const auto path = options.optional("events")) {
     eventCsv = std::make_unique<EventCsvWriter>(*path);
     observers.push_back(eventCsv.get());

@@ -129,6 +129,13 @@ std::vector<std::shared_ptr<eiha::devices::FrameSource>> DeviceSources::frameSou
   return result;
 }
 
+std::vector<std::shared_ptr<eiha::devices::FrameSource>> DeviceSources::sharedFrameSources(
+    const std::shared_ptr<DeviceSources>& devices) {
+  std::vector<std::shared_ptr<eiha::devices::FrameSource>> result;
+  for (eiha::devices::LiveSource* source : devices->manager_->sources()) result.emplace_back(devices, source);
+  return result;
+}
+
 TrialObserver* DeviceSources::markerObserver() { return markers_.get(); }
 
 std::string DeviceSources::stateSummary() const {

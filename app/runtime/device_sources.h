@@ -47,6 +47,9 @@ class DeviceSources {
 
   /// Non-owning handles for SimulatedTrialConfig::extraSources (valid while this object lives).
   std::vector<std::shared_ptr<eiha::devices::FrameSource>> frameSources() const;
+  /// Handles that share ownership of `devices`: the devices live (and run) as long as any handle does.
+  static std::vector<std::shared_ptr<eiha::devices::FrameSource>> sharedFrameSources(
+      const std::shared_ptr<DeviceSources>& devices);
   /// Sends annotations to the eye tracker (no-op without a Pupil eye tracker). Not owned by the caller.
   TrialObserver* markerObserver();
   eiha::devices::DeviceManager& manager() { return *manager_; }
