@@ -15,9 +15,15 @@ add_executable(eiha ${cli_sources})
 target_link_libraries(eiha PRIVATE eiha_runtime)
 eiha_set_warnings(eiha)
 
+# The GUI's windows and trial wiring are a library (eiha_workbench) so that the
+# app tests and GUI benchmarks drive the real window; the executable is main.cpp.
 file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/workbench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/workbench/*.h)
-add_executable(eiha-workbench ${gui_sources})
-target_link_libraries(eiha-workbench PRIVATE eiha_runtime eiha_widgets Qt6::Widgets)
+list(REMOVE_ITEM gui_sources ${CMAKE_CURRENT_SOURCE_DIR}/workbench/main.cpp)
+add_library(eiha_workbench STATIC ${gui_sources})
+target_link_libraries(eiha_workbench PUBLIC eiha_runtime eiha_widgets Qt6::Widgets)
+eiha_set_warnings(eiha_workbench)
+add_executable(eiha-workbench ${CMAKE_CURRENT_SOURCE_DIR}/workbench/main.cpp)
+target_link_libraries(eiha-workbench PRIVATE eiha_workbench)
 eiha_set_warnings(eiha-workbench)
 
 install(TARGETS eiha eiha-workbench RUNTIME DESTINATION bin)

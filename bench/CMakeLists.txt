@@ -8,6 +8,9 @@ foreach(source IN LISTS bench_sources)
   if(name MATCHES "^bench_core_")
     # Engine benchmarks link the engine only.
     target_link_libraries(${name} PRIVATE eiha_core benchmark::benchmark)
+  elseif(name MATCHES "^bench_gui")
+    # GUI benchmarks drive the real workbench window.
+    target_link_libraries(${name} PRIVATE eiha_workbench benchmark::benchmark Qt6::Widgets)
   else()
     target_link_libraries(${name} PRIVATE eiha_runtime eiha_widgets benchmark::benchmark Qt6::Widgets)
   endif()

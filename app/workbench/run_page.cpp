@@ -35,7 +35,8 @@ RunPage::RunPage(QWidget* parent) : QMainWindow(parent) {
   setup_ = new TrialSetupPanel(trialBox);
   trialLayout->addWidget(controls_);
   trialLayout->addWidget(setup_, 1);
-  addDock(trialBox, tr("Trial"), QStringLiteral("trialDock"), Qt::LeftDockWidgetArea);
+  QDockWidget* trialDock = addDock(trialBox, tr("Trial"), QStringLiteral("trialDock"), Qt::LeftDockWidgetArea);
+  trialBox->setMinimumWidth(340);
 
   // Centre: the experience map with its colour switch.
   auto* mapBox = new QWidget(this);
@@ -86,6 +87,12 @@ RunPage::RunPage(QWidget* parent) : QMainWindow(parent) {
   QDockWidget* drumDock = addDock(drum_, tr("Drum"), QStringLiteral("drumDock"), Qt::BottomDockWidgetArea);
   splitDockWidget(scoresDock, timelineDock, Qt::Vertical);
   splitDockWidget(timelineDock, drumDock, Qt::Vertical);
+  scores_->setMinimumHeight(170);
+  timeline_->setMinimumHeight(80);
+  drum_->setMinimumHeight(60);
+  camera_->setMinimumSize(300, 225);
+  scene_->setMinimumSize(300, 225);
+  resizeDocks({trialDock, cameraDock}, {380, 330}, Qt::Horizontal);
   resizeDocks({cameraDock, sceneDock, poseDock}, {260, 260, 240}, Qt::Vertical);
   resizeDocks({scoresDock, timelineDock, drumDock}, {200, 90, 70}, Qt::Vertical);
   clearViews();
