@@ -14,8 +14,9 @@ namespace eiha::devices {
 namespace {
 constexpr double kFocalAt320_px = 340.0;
 constexpr double kDeg = M_PI / 180.0;
-// Head crop of messi5.jpg around the Haar face box (246, 64, 81 x 81).
-const cv::Rect kFaceCrop(231, 44, 111, 116);
+// Head crop of messi5.jpg around the face the Haar cascade finds at (226, 94, 38 x 38).
+const cv::Rect kFaceCrop(212, 72, 62, 70);
+constexpr double kFaceWidthInCrop_px = 38.0;
 const cv::Scalar kSkin(150, 175, 220);
 const cv::Scalar kRobotCover(205, 205, 210);
 
@@ -83,7 +84,7 @@ RobotCameraFrame SimRobotCamera::render(const std::vector<double>& joints_deg, c
   const Vec3 faceCentre = SimStage::kPartnerFaceCentre + Vec3{0.06 * std::sin(yaw), -0.06 * std::sin(pitch), 0.0};
   cv::Rect faceRect;
   if (auto c = projectRobotCamera(faceCentre, focal, width, height)) {
-    const double fullW = focal * SimStage::kPartnerFaceWidth_m / depth * (kFaceCrop.width / 81.0) * 0.8;
+    const double fullW = focal * SimStage::kPartnerFaceWidth_m / depth * (kFaceCrop.width / kFaceWidthInCrop_px) * 0.8;
     const double fullH = fullW * kFaceCrop.height / kFaceCrop.width;
     const int w = std::max(2, cvRound(fullW * std::max(0.25, std::cos(yaw))));
     const int h = std::max(2, cvRound(fullH * std::max(0.25, std::cos(pitch))));
