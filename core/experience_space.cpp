@@ -62,9 +62,16 @@ void ExperienceSpace::remove(ExperienceId id, ExperienceChange change, StepResul
   result.changes.push_back(change);
 }
 
+ExperienceChange ExperienceSpace::forgotten(const Experience& e, int64_t step) {
+  ExperienceChange change{ExperienceChange::Kind::Forgotten, e.id, 0, step};
+  change.value = e.value;
+  change.actionCounts = e.actionCounts;
+  return change;
+}
+
 void ExperienceSpace::settle(Experience& e, int64_t step, StepResult& result) {
   if (parameters_.forgetEnabled && e.value < parameters_.forgetThreshold) {
-    remove(e.id, {ExperienceChange::Kind::Forgotten, e.id, 0, step}, result);
+    remove(e.id, forgotten(e, step), result);
     return;
   }
   if (!parameters_.mergeEnabled) return;
@@ -79,7 +86,12 @@ void ExperienceSpace::settle(Experience& e, int64_t step, StepResult& result) {
   Experience& absorbed = other.id < e.id ? e : other;
   for (int a = 0; a < kActionCount; ++a) keeper.actionCounts[a] += absorbed.actionCounts[a];
   keeper.value = std::max(keeper.value, absorbed.value);
-  remove(absorbed.id, {ExperienceChange::Kind::Merged, absorbed.id, keeper.id, step}, result);
+  ExperienceChange change{ExperienceChange::Kind::Merged, absorbed.id, keeper.id, step};
+  change.value = absorbed.value;
+  change.actionCounts = absorbed.actionCounts;
+  change.intoValue = keeper.value;
+  change.intoActionCounts = keeper.actionCounts;
+  remove(absorbed.id, change, result);
 }
 
 void ExperienceSpace::forgetDecayed(int64_t step, StepResult& result) {
@@ -87,7 +99,7 @@ void ExperienceSpace::forgetDecayed(int64_t step, StepResult& result) {
   std::vector<ExperienceId> doomed;
   for (const auto& [id, e] : alive_)
     if (isSettled(*e, step) && e->value < parameters_.forgetThreshold) doomed.push_back(id);
-  for (ExperienceId id : doomed) remove(id, {ExperienceChange::Kind::Forgotten, id, 0, step}, result);
+  for (ExperienceId id : doomed) remove(id, forgotten(*alive_.at(id), step), result);
 }
 
 void ExperienceSpace::create(int64_t step, double reward, ActionId executing, StepResult& result) {
@@ -105,7 +117,9 @@ void ExperienceSpace::create(int64_t step, double reward, ActionId executing, St
   search_->insert(created);
   current_ = created->id;
   result.created = created->id;
-  result.changes.push_back({ExperienceChange::Kind::Created, created->id, 0, step});
+  ExperienceChange change{ExperienceChange::Kind::Created, created->id, 0, step};
+  change.value = created->value;
+  result.changes.push_back(change);
 
   // Action credit: the action executing now goes to the experience created actionGap creations ago.
   createdOrder_.push_back(created->id);

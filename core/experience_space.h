@@ -44,6 +44,12 @@ struct ExperienceChange {
   ExperienceId id = 0;    ///< the experience created, absorbed or forgotten
   ExperienceId into = 0;  ///< for Merged: the experience that absorbed it
   int64_t step = 0;
+  /// State of `id` at the change (its final state for Merged and Forgotten).
+  double value = 0.0;
+  std::array<uint32_t, kActionCount> actionCounts{};
+  /// For Merged: the absorber's state after absorbing.
+  double intoValue = 0.0;
+  std::array<uint32_t, kActionCount> intoActionCounts{};
 };
 
 /// The growing, self-pruning metric space of experiences.
@@ -93,6 +99,7 @@ class ExperienceSpace {
 
  private:
   void remove(ExperienceId id, ExperienceChange change, StepResult& result);
+  static ExperienceChange forgotten(const Experience& e, int64_t step);
   void settle(Experience& e, int64_t step, StepResult& result);
   void forgetDecayed(int64_t step, StepResult& result);
   void create(int64_t step, double reward, ActionId executing, StepResult& result);

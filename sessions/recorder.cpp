@@ -21,6 +21,15 @@
 
 namespace eiha::sessions {
 
+namespace {
+/// Mass of an experience: the sum of its action counts.
+int64_t countSum(const std::array<uint32_t, core::kActionCount>& counts) {
+  int64_t m = 0;
+  for (uint32_t c : counts) m += c;
+  return m;
+}
+}  // namespace
+
 /// State owned by the recorder thread.
 struct Recorder::Worker {
   Database db;
@@ -270,12 +279,20 @@ void Recorder::run() {
             case core::ExperienceChange::Kind::Created:
               w.experiences->insertCreated(w.trialId, change.id, change.step, snap.reward);
               break;
-            case core::ExperienceChange::Kind::Merged:
+            case core::ExperienceChange::Kind::Merged: {
+              w.experiences->updateState(w.trialId, change.id, change.value, countSum(change.actionCounts),
+                                         change.actionCounts, change.step);
+              w.experiences->updateState(w.trialId, change.into, change.intoValue, countSum(change.intoActionCounts),
+                                         change.intoActionCounts, change.step);
               w.experiences->markMerged(w.trialId, change.id, change.into, change.step);
               break;
-            case core::ExperienceChange::Kind::Forgotten:
+            }
+            case core::ExperienceChange::Kind::Forgotten: {
+              w.experiences->updateState(w.trialId, change.id, change.value, countSum(change.actionCounts),
+                                         change.actionCounts, change.step);
               w.experiences->markForgotten(w.trialId, change.id, change.step);
               break;
+            }
           }
         }
         if (snap.created) w.experiences->insertCreated(w.trialId, *snap.created, snap.step, snap.reward);

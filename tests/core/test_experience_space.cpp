@@ -121,6 +121,7 @@ TEST(ExperienceSpace, ForgetsAtSettlingWhenTheValueIsAlreadyLow) {
   EXPECT_EQ(space.find(1), nullptr);
   ASSERT_FALSE(r.changes.empty());
   EXPECT_EQ(r.changes.front().kind, ExperienceChange::Kind::Forgotten);
+  EXPECT_DOUBLE_EQ(r.changes.front().value, 0.3);
 }
 
 // Identical windows (distance 0 < 0.2) merge when the newer one settles: the older absorbs
@@ -147,6 +148,10 @@ TEST(ExperienceSpace, MergesCloseExperiencesIntoTheOlderOne) {
   EXPECT_EQ(merges[0].id, 2);
   EXPECT_EQ(merges[0].into, 1);
   EXPECT_EQ(merges[0].step, 5);
+  EXPECT_DOUBLE_EQ(merges[0].value, 0.9);      // e2's final value
+  EXPECT_DOUBLE_EQ(merges[0].intoValue, 0.9);  // e1 after absorbing: max(0.7, 0.9)
+  EXPECT_EQ(merges[0].intoActionCounts[static_cast<int>(ActionId::RightArmWave)], 1u);
+  EXPECT_EQ(merges[0].actionCounts[static_cast<int>(ActionId::RightArmWave)], 1u);
   const Experience* e1 = space.find(1);
   ASSERT_NE(e1, nullptr);
   EXPECT_EQ(space.find(2), nullptr);
