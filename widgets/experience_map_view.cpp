@@ -134,7 +134,7 @@ void ExperienceMapView::rebuildCache() {
   painter.setPen(QPen(palette().color(QPalette::Midlight), 1.0));
   painter.drawRect(plot);
 
-  // Group the points by (colour step, size step): one drawPoints call per group.
+  // Group the points by (colour step, size step) for the sprites below.
   const int colourSteps = mode_ == ColourMode::Value ? kValueColourSteps : 12;
   std::vector<std::vector<QPointF>> groups(static_cast<size_t>(colourSteps * kSizeSteps));
   gridColumns_ = std::max(1, width() / kGridCell + 1);
@@ -156,7 +156,8 @@ void ExperienceMapView::rebuildCache() {
     const int row = std::clamp(static_cast<int>(at.y()) / kGridCell, 0, gridRows_ - 1);
     grid_[static_cast<size_t>(row * gridColumns_ + column)].push_back(static_cast<uint32_t>(i));
   }
-  painter.setRenderHint(QPainter::Antialiasing, points_.size() < 3000);
+  // One antialiased dot sprite per group, blitted at every point of the group
+  // (much cheaper than rasterising a wide round pen per point).
   for (int c = 0; c < colourSteps; ++c) {
     QColor colour;
     if (mode_ == ColourMode::Value)
@@ -167,8 +168,20 @@ void ExperienceMapView::rebuildCache() {
     for (int s = 0; s < kSizeSteps; ++s) {
       const auto& group = groups[static_cast<size_t>(c * kSizeSteps + s)];
       if (group.empty()) continue;
-      painter.setPen(QPen(colour, 4.0 + 2.0 * s, Qt::SolidLine, Qt::RoundCap));
-      painter.drawPoints(group.data(), static_cast<int>(group.size()));
+      const double diameter = 4.0 + 2.0 * s;
+      const int side = static_cast<int>(std::ceil(diameter * ratio)) + 2;
+      QImage sprite(side, side, QImage::Format_ARGB32_Premultiplied);
+      sprite.fill(Qt::transparent);
+      {
+        QPainter dot(&sprite);
+        dot.setRenderHint(QPainter::Antialiasing);
+        dot.setPen(Qt::NoPen);
+        dot.setBrush(colour);
+        dot.drawEllipse(QPointF(side / 2.0, side / 2.0), diameter * ratio / 2.0, diameter * ratio / 2.0);
+      }
+      sprite.setDevicePixelRatio(ratio);
+      const QPointF offset(side / (2.0 * ratio), side / (2.0 * ratio));
+      for (const QPointF& at : group) painter.drawImage(at - offset, sprite);
     }
   }
   cacheValid_ = true;

@@ -31,7 +31,7 @@ struct MapPoint {
 /// highlighted; hover shows id, value, mass and action counts.
 ///
 /// Built for 10k+ points: the dots are rendered once into a cached image
-/// (grouped by colour and size, one drawPoints call per group) whenever the
+/// (one pre-rendered dot sprite per colour and size, blitted per point) whenever the
 /// data, colours or size change; paintEvent blits it and draws only the
 /// highlights. The data-to-screen mapping only grows (and shrinks when the
 /// data occupy a small part of it), so points do not jump when the set
