@@ -93,6 +93,7 @@ ExplorePage::ExplorePage(QWidget* parent) : QWidget(parent) {
   views->setStretchFactor(1, 2);
   rightLayout->addWidget(views, 1);
   splitter_->setStretchFactor(1, 3);
+  splitter_->setSizes({400, 1200});
 
   connect(browser_, &SessionBrowser::trialActivated, this, &ExplorePage::openTrial);
   connect(slider_, &QSlider::valueChanged, this, [this](int step) { setTime(step / kFrameRate_hz); });
