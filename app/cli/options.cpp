@@ -88,7 +88,7 @@ double Options::getDouble(const std::string& name) const {
 
 std::string Options::helpText(const std::string& usageLine) const {
   std::ostringstream out;
-  out << "Usage: " << usageLine << "\n\nOptions:\n";
+  out << (usageLine.rfind("Usage:", 0) == 0 ? "" : "Usage: ") << usageLine << "\n\nOptions:\n";
   for (const auto& name : order_) {
     const Spec& spec = specs_.at(name);
     std::string left = "  --" + name + (spec.takesValue ? " VALUE" : "");
