@@ -128,6 +128,8 @@ void SimulatedTrial::finish(const std::string& status) {
 
 void SimulatedTrial::abort() { finish("aborted"); }
 
+void SimulatedTrial::stop() { finish("complete"); }
+
 TrialEnd SimulatedTrial::runToEnd() {
   start();
   while (stepFrame()) {

@@ -73,6 +73,9 @@ class SimulatedTrial {
   TrialEnd runToEnd();
   /// Ends the trial now with status "aborted" (no-op when already ended).
   void abort();
+  /// Ends the trial now with status "complete", outcome computed as usual: a
+  /// researcher's stop before the limit (no-op when already ended).
+  void stop();
 
   bool started() const { return started_; }
   bool finished() const { return end_.has_value(); }

@@ -5,6 +5,8 @@
 #include "app/workbench/trial_controls.h"
 #include "widgets/device_status_strip.h"
 #include "widgets/experience_map_view.h"
+#include "widgets/robot_camera_view.h"
+#include "widgets/scene_view.h"
 
 namespace eiha::app {
 
@@ -25,6 +27,11 @@ LiveTrialController::LiveTrialController(RunPage* page, widgets::DeviceStatusStr
     status_->setDeviceState(QStringLiteral("simulation"), QStringLiteral("stopped"));
     emit trialFinished(status, outcome, id);
   });
+  connect(worker_, &LiveTrialWorker::deviceStateChanged, this,
+          [this](const QString& device, const QString& state, const QString& reason) {
+            status_->setDeviceState(device, state);
+            status_->setToolTip(reason.isEmpty() ? QString() : device + QStringLiteral(": ") + reason);
+          });
   connect(worker_, &LiveTrialWorker::failed, this, [this](const QString& message) {
     if (running_ && worker_->steps() == 0) setRunning(false);
     emit trialFailed(message);
@@ -40,11 +47,13 @@ LiveTrialController::LiveTrialController(RunPage* page, widgets::DeviceStatusStr
   connect(controls, &TrialControls::speedChanged, this, &LiveTrialController::setSpeed);
   connect(page_->setup(), &TrialSetupPanel::validityChanged, controls, &TrialControls::setStartAllowed);
   controls->setStartAllowed(page_->setup()->isValid());
+  connect(page_->setup(), &TrialSetupPanel::realSourcesChanged, controls, &TrialControls::setRealTimeOnly);
+  controls->setRealTimeOnly(page_->setup()->usesRealSources());
 }
 
 LiveTrialController::~LiveTrialController() {
   // At shutdown only: wait until the worker has completed the record of a running trial.
-  QMetaObject::invokeMethod(worker_, &LiveTrialWorker::stop, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(worker_, &LiveTrialWorker::abort, Qt::BlockingQueuedConnection);
   thread_.quit();
   thread_.wait();
 }
@@ -61,8 +70,16 @@ void LiveTrialController::start() {
   rateSteps_ = 0;
   rateClock_.start();
   setRunning(true);
+  status_->clearDevices();
+  status_->setToolTip(QString());
   status_->setDeviceState(QStringLiteral("simulation"), QStringLiteral("live"));
-  const double speed = page_->controls()->speed();
+  // Views fed by a real device say what they wait for until its first image.
+  page_->robotCamera()->setPlaceholderText(request->devices.camera ? tr("waiting for the camera...") : QString());
+  page_->scene()->setPlaceholderText(
+      request->devices.eyeTracker ? tr("waiting for Pupil Capture's scene image (Frame Publisher)...")
+      : request->devices.gazeCsv  ? tr("gaze replayed from a CSV file: attention only, no live scene image")
+                                  : QString());
+  const double speed = request->usesRealSources() ? 1.0 : page_->controls()->speed();
   const int limit = page_->controls()->timeLimitMinutes();
   QMetaObject::invokeMethod(
       worker_, [worker = worker_, request = *request, speed, limit] { worker->start(request, speed, limit); },
@@ -80,6 +97,11 @@ void LiveTrialController::setPaused(bool paused) {
 void LiveTrialController::stop() {
   if (!running_) return;
   QMetaObject::invokeMethod(worker_, &LiveTrialWorker::stop, Qt::QueuedConnection);
+}
+
+void LiveTrialController::abort() {
+  if (!running_) return;
+  QMetaObject::invokeMethod(worker_, &LiveTrialWorker::abort, Qt::QueuedConnection);
 }
 
 void LiveTrialController::setSpeed(double factor) {

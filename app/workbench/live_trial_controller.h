@@ -20,7 +20,8 @@ class RunPage;
 /// pauses, stops and changes the speed through queued calls to the
 /// LiveTrialWorker, and feeds the views from its batches on a 33 ms timer
 /// (at most ~30 repaints per second, whatever the simulation speed), so the
-/// GUI thread never waits for the trial. GUI thread only.
+/// GUI thread never waits for the trial. Real devices' states go to the
+/// status bar's device strip. GUI thread only.
 class LiveTrialController : public QObject {
   Q_OBJECT
  public:
@@ -40,7 +41,10 @@ class LiveTrialController : public QObject {
   /// Starts a trial from the setup panel's request (nothing when invalid).
   void start();
   void setPaused(bool paused);
+  /// The researcher's stop: the trial ends `complete` (outcome computed as usual).
   void stop();
+  /// Ends the trial `aborted` (the window closes mid-trial).
+  void abort();
   void setSpeed(double factor);
 
  signals:

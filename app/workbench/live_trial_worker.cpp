@@ -1,12 +1,16 @@
 #include "app/workbench/live_trial_worker.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTimer>
 
 #include <opencv2/core/mat.hpp>
 
+#include "app/runtime/device_sources.h"
 #include "app/runtime/simulated_trial.h"
 #include "app/runtime/trial_recording.h"
 #include "core/action_repertoire.h"
+#include "devices/pupil_source.h"
 #include "widgets/action_palette.h"
 
 namespace eiha::app {
@@ -65,8 +69,14 @@ class LiveTrialWorker::Feed : public TrialObserver {
     } else if (event.kind == "beat") {
       if (event.detail.find("robot") != std::string::npos)
         batch.robotHits.push_back(t_s);
-      else
-        batch.humanBeats.emplace_back(t_s, event.value > 0 ? event.value : 1.0);
+      else if (!(worker_.realDrum_ && event.detail.find("partner") != std::string::npos))
+        batch.humanBeats.emplace_back(t_s, event.value > 0 ? event.value : 1.0);  // a real drum replaces the partner's
+    } else if (event.kind == "gaze" && worker_.pupil_) {
+      // Pupil gaze: {"x": norm_x, "y": norm_y, ...}, origin bottom left.
+      const QJsonObject detail = QJsonDocument::fromJson(QByteArray::fromStdString(event.detail)).object();
+      if (detail.contains(QStringLiteral("x")) && detail.contains(QStringLiteral("y")))
+        worker_.realGaze_norm_ =
+            QPointF(detail.value(QStringLiteral("x")).toDouble(), detail.value(QStringLiteral("y")).toDouble());
     }
   }
   void trialEnded(const TrialEnd&) override {
@@ -75,6 +85,51 @@ class LiveTrialWorker::Feed : public TrialObserver {
 
  private:
   LiveTrialWorker& worker_;
+};
+
+/// The recorder as the trial sees it: passes everything on, except that
+/// the images of a real camera (and a real eye tracker's scene) replace the
+/// simulated ones in the recorded video, one per engine step when new.
+class LiveTrialWorker::RecordingTap : public TrialObserver {
+ public:
+  RecordingTap(LiveTrialWorker& worker, TrialObserver& recorder) : worker_(worker), recorder_(recorder) {}
+  void trialStarted(const TrialInfo& info, const core::SensorLayout& layout) override {
+    recorder_.trialStarted(info, layout);
+  }
+  void agentStepped(const core::AgentSnapshot& snapshot) override {
+    recorder_.agentStepped(snapshot);
+    if (worker_.camera_) {
+      const devices::CameraFrame frame = worker_.camera_->latestFrame();
+      if (!frame.image.empty() && frame.index != cameraRecorded_) {
+        cameraRecorded_ = frame.index;
+        recorder_.videoFrame("robot_camera", snapshot.t_ms, frame.image);
+      }
+    }
+    if (worker_.pupil_) {
+      cv::Mat scene;
+      {
+        std::lock_guard lock(worker_.sceneMutex_);
+        if (worker_.sceneCount_ != sceneRecorded_) {
+          sceneRecorded_ = worker_.sceneCount_;
+          scene = worker_.sceneLatest_.image;
+        }
+      }
+      if (!scene.empty()) recorder_.videoFrame("scene_camera", snapshot.t_ms, scene);
+    }
+  }
+  void eventHappened(const core::TrialEvent& event) override { recorder_.eventHappened(event); }
+  void trialEnded(const TrialEnd& end) override { recorder_.trialEnded(end); }
+  void videoFrame(const std::string& kind, int64_t t_ms, const cv::Mat& bgr) override {
+    if (kind == "robot_camera" && worker_.camera_) return;  // the real camera's images are recorded instead
+    if (kind == "scene_camera" && (worker_.pupil_ || worker_.gazeReplay_)) return;
+    recorder_.videoFrame(kind, t_ms, bgr);
+  }
+
+ private:
+  LiveTrialWorker& worker_;
+  TrialObserver& recorder_;
+  int64_t cameraRecorded_ = -1;
+  int64_t sceneRecorded_ = 0;
 };
 
 LiveTrialWorker::LiveTrialWorker() { qRegisterMetaType<eiha::app::TrialRequest>(); }
@@ -103,22 +158,29 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
     config.study = request.info.study;
     config.participant = request.info.participant;
     config.notes = request.info.notes;
-    for (const QString& source : {request.robotCameraSource, request.eyeTrackerSource, request.drumSource})
-      if (source != QLatin1String("simulated"))
-        throw std::runtime_error("source \"" + source.toStdString() +
-                                 "\": only simulated sources can be started from the workbench in this version");
+    startDevices(request);
+    if (devices_) {
+      config.extraSources = devices_->frameSources();
+      config.realTime = true;
+      speed = 1.0;  // real devices run in real time
+    }
     trial_ = std::make_unique<SimulatedTrial>(config);
     feed_ = std::make_unique<Feed>(*this);
     recorder_ = makeTrialRecorder(request.databasePath.toStdString());
     recording_ = dynamic_cast<TrialRecording*>(recorder_.get());
+    tap_ = std::make_unique<RecordingTap>(*this, *recorder_);
     trial_->addObserver(feed_.get());
-    trial_->addObserver(recorder_.get());
+    trial_->addObserver(tap_.get());
+    if (devices_) trial_->addObserver(devices_->markerObserver());  // trial markers to Pupil Capture
     trial_->setRenderImages(true);
     trial_->start();
   } catch (const std::exception& error) {
     trial_.reset();
+    tap_.reset();
     recorder_.reset();
     recording_ = nullptr;
+    feed_.reset();
+    stopDevices();
     emit failed(QString::fromStdString(error.what()));
     return;
   }
@@ -143,7 +205,62 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
   scheduleNext();
 }
 
+void LiveTrialWorker::startDevices(const TrialRequest& request) {
+  if (!request.usesRealSources()) return;
+  devices_ = std::make_unique<DeviceSources>(request.devices);  // throws std::invalid_argument naming the source
+  gazeReplay_ = request.devices.gazeCsv.has_value();
+  realDrum_ = request.devices.drum.has_value();
+  cameraShown_ = -1;
+  sceneShown_ = -1;
+  realGaze_norm_.reset();
+  {
+    std::lock_guard lock(sceneMutex_);
+    sceneLatest_ = devices::CameraFrame{};
+    sceneCount_ = 0;
+  }
+  // Device threads emit; this relay runs there and the controller receives queued.
+  connect(
+      &devices_->manager(), &devices::DeviceManager::deviceStateChanged, this,
+      [this](const QString& device, devices::DeviceState state, const QString& reason) {
+        emit deviceStateChanged(device, QString::fromLatin1(devices::deviceStateName(state)), reason);
+      },
+      Qt::DirectConnection);
+  for (devices::LiveSource* source : devices_->manager().sources()) {
+    if (auto* camera = dynamic_cast<devices::CameraSource*>(source)) camera_ = camera;
+    if (auto* pupil = dynamic_cast<devices::PupilSource*>(source)) {
+      pupil_ = pupil;
+      connect(
+          pupil, &devices::PupilSource::sceneFrameProcessed, this,
+          [this](const devices::CameraFrame& frame) {
+            std::lock_guard lock(sceneMutex_);
+            sceneLatest_ = frame;
+            ++sceneCount_;
+          },
+          Qt::DirectConnection);
+    }
+    emit deviceStateChanged(QString::fromStdString(source->name()),
+                            QString::fromLatin1(devices::deviceStateName(source->state())),
+                            QString::fromStdString(source->lastReason()));
+  }
+}
+
+void LiveTrialWorker::stopDevices() {
+  if (!devices_) return;
+  std::vector<QString> names;
+  for (devices::LiveSource* source : devices_->manager().sources())
+    names.push_back(QString::fromStdString(source->name()));
+  disconnect(&devices_->manager(), nullptr, this, nullptr);
+  if (pupil_) disconnect(pupil_, nullptr, this, nullptr);
+  camera_ = nullptr;
+  pupil_ = nullptr;
+  gazeReplay_ = false;
+  realDrum_ = false;
+  devices_.reset();  // stops every device and joins its thread
+  for (const QString& name : names) emit deviceStateChanged(name, QStringLiteral("stopped"), QString());
+}
+
 void LiveTrialWorker::setSpeed(double speed) {
+  if (devices_) speed = 1.0;  // real devices: real time only
   if (!trial_) {
     speed_ = speed;
     return;
@@ -167,9 +284,18 @@ void LiveTrialWorker::setPaused(bool paused) {
   }
 }
 
-void LiveTrialWorker::stop() {
+void LiveTrialWorker::stop() { endTrial(true); }
+
+void LiveTrialWorker::abort() { endTrial(false); }
+
+void LiveTrialWorker::endTrial(bool complete) {
   if (!trial_) return;
-  if (!trial_->finished()) trial_->abort();
+  if (!trial_->finished()) {
+    if (complete)
+      trial_->stop();
+    else
+      trial_->abort();
+  }
   finishTrial();
 }
 
@@ -183,13 +309,23 @@ void LiveTrialWorker::tick() {
   QElapsedTimer slice;
   slice.start();
   bool running = !trial_->finished();
-  if (speed_ > 0) {
-    // Frames due: real time elapsed x speed at 10 frames per second.
-    const double running_ms = static_cast<double>(runningBefore_ms_ + runningClock_.elapsed());
-    const auto due = framesAtSpeedChange_ + static_cast<int64_t>(running_ms * speed_ / 100.0);
-    while (running && trial_->framesStepped() < due && slice.elapsed() < kMaxSlice_ms) running = trial_->stepFrame();
-  } else {
-    while (running && slice.elapsed() < kMaxSlice_ms) running = trial_->stepFrame();
+  try {
+    if (speed_ > 0) {
+      // Frames due: real time elapsed x speed at 10 frames per second.
+      const double running_ms = static_cast<double>(runningBefore_ms_ + runningClock_.elapsed());
+      const auto due = framesAtSpeedChange_ + static_cast<int64_t>(running_ms * speed_ / 100.0);
+      while (running && trial_->framesStepped() < due && slice.elapsed() < kMaxSlice_ms) running = trial_->stepFrame();
+    } else {
+      while (running && slice.elapsed() < kMaxSlice_ms) running = trial_->stepFrame();
+    }
+    if (running && recording_ && recording_->failure())
+      throw std::runtime_error("recording stopped: " + *recording_->failure());
+  } catch (const std::exception& error) {
+    // An error ends the trial as aborted; what was recorded up to here is kept.
+    emit failed(tr("trial aborted at %1 s: %2").arg(trial_->now_ms() / 1000.0, 0, 'f', 1).arg(error.what()));
+    if (!trial_->finished()) trial_->abort();
+    finishTrial();
+    return;
   }
   steps_ = trial_->framesStepped();
   publish(!running);
@@ -209,14 +345,19 @@ void LiveTrialWorker::publish(bool force) {
     batch.t_s = trial_->now_ms() / 1000.0;
     const core::Agent& agent = trial_->agent();
     batch.experienceCount = agent.experiences().size();
-    batch.robotCamera = toImage(trial_->robotCameraImage());
-    batch.sceneCamera = toImage(trial_->sceneImage());
-    const auto& faces = trial_->world().faces();
-    if (!faces.empty() && trial_->world().faceDetected())
-      batch.faceBox = QRectF(faces.front().x, faces.front().y, faces.front().width, faces.front().height);
-    if (const auto gaze = trial_->gazePoint()) batch.gazePoint = QPointF(gaze->x, gaze->y);
-    if (const auto box = trial_->robotFaceBox()) batch.robotFaceBox = QRectF(box->x, box->y, box->width, box->height);
-    batch.attention = trial_->world().attention();
+    if (!camera_) {
+      batch.robotCamera = toImage(trial_->robotCameraImage());
+      const auto& faces = trial_->world().faces();
+      if (!faces.empty() && trial_->world().faceDetected())
+        batch.faceBox = QRectF(faces.front().x, faces.front().y, faces.front().width, faces.front().height);
+    }
+    if (!pupil_ && !gazeReplay_) {
+      batch.sceneCamera = toImage(trial_->sceneImage());
+      if (const auto gaze = trial_->gazePoint()) batch.gazePoint = QPointF(gaze->x, gaze->y);
+      if (const auto box = trial_->robotFaceBox()) batch.robotFaceBox = QRectF(box->x, box->y, box->width, box->height);
+      batch.attention = trial_->world().attention();
+    }
+    publishDeviceViews(batch);
     const auto& raw = agent.snapshot().raw;
     if (raw.size() >= 64) batch.gridCells.assign(raw.begin(), raw.begin() + 64);
     batch.joints_deg = trial_->jointAngles_deg();
@@ -272,6 +413,46 @@ void LiveTrialWorker::publish(bool force) {
   building_ = LiveBatch{};
 }
 
+void LiveTrialWorker::publishDeviceViews(LiveBatch& batch) {
+  if (camera_) {
+    // The camera's latest image and the largest face the detector found in it.
+    const devices::CameraFrame frame = camera_->latestFrame();
+    if (!frame.image.empty() && frame.index != cameraShown_) {
+      cameraShown_ = frame.index;
+      batch.robotCamera = toImage(frame.image);
+    }
+    if (!frame.faces.empty() && camera_->state() == devices::DeviceState::Live) {
+      const cv::Rect& face = frame.faces.front();
+      batch.faceBox = QRectF(face.x, face.y, face.width, face.height);
+    }
+  }
+  if (pupil_ || gazeReplay_) {
+    const auto& raw = trial_->agent().snapshot().raw;
+    const size_t attention = trial_->agent().layout().require("attention");
+    batch.attention = attention < raw.size() && raw[attention] == 1.0;
+  }
+  if (pupil_) {
+    devices::CameraFrame scene;
+    {
+      std::lock_guard lock(sceneMutex_);
+      scene = sceneLatest_;
+      if (sceneCount_ != sceneShown_) {
+        sceneShown_ = sceneCount_;
+        batch.sceneCamera = toImage(scene.image);
+      }
+    }
+    if (!scene.image.empty()) {
+      if (!scene.faces.empty()) {
+        const cv::Rect& face = scene.faces.front();
+        batch.robotFaceBox = QRectF(face.x, face.y, face.width, face.height);
+      }
+      if (realGaze_norm_ && pupil_->state() == devices::DeviceState::Live)
+        batch.gazePoint =
+            QPointF(realGaze_norm_->x() * scene.image.cols, (1.0 - realGaze_norm_->y()) * scene.image.rows);
+    }
+  }
+}
+
 void LiveTrialWorker::finishTrial() {
   if (!trial_) return;
   if (timer_) timer_->stop();
@@ -283,10 +464,12 @@ void LiveTrialWorker::finishTrial() {
     recording_->flush();
     if (const auto problem = recording_->failure()) failure = QString::fromStdString(*problem);
   }
+  tap_.reset();
   recorder_.reset();  // writes everything queued and waits for the recorder thread
   recording_ = nullptr;
   trial_.reset();
   feed_.reset();
+  stopDevices();
   if (!failure.isEmpty()) emit failed(tr("recording stopped early: %1").arg(failure));
   emit finished(QString::fromStdString(end.status), QString::fromStdString(end.outcomeJson), trialId);
 }

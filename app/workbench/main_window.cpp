@@ -91,16 +91,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   for (QDockWidget* dock : run_->docks()) viewMenu->addAction(dock->toggleViewAction());
 
   connect(controller_, &LiveTrialController::trialStarted, this, [this](qint64 id) {
+    lastFailure_.clear();
     statusBar()->showMessage(tr("Trial %1 running, recorded to %2").arg(id).arg(run_->setup()->databasePath()));
   });
   connect(controller_, &LiveTrialController::trialFinished, this,
           [this](const QString& status, const QString&, qint64 id) {
-            statusBar()->showMessage(tr("Trial %1 ended (%2); its record is complete.").arg(id).arg(status));
+            if (status == QLatin1String("aborted") && !lastFailure_.isEmpty())
+              statusBar()->showMessage(
+                  tr("Trial %1 aborted: %2. Everything recorded up to then is kept.").arg(id).arg(lastFailure_));
+            else
+              statusBar()->showMessage(tr("Trial %1 ended (%2); its record is complete.").arg(id).arg(status));
+            lastFailure_.clear();
             explore_->browser()->refresh(run_->setup()->databasePath());
             explore_->browser()->select(id);
           });
-  connect(controller_, &LiveTrialController::trialFailed, this,
-          [this](const QString& message) { statusBar()->showMessage(tr("Trial failed: %1").arg(message)); });
+  connect(controller_, &LiveTrialController::trialFailed, this, [this](const QString& message) {
+    lastFailure_ = message;
+    statusBar()->showMessage(tr("Trial failed: %1").arg(message));
+  });
 
   resize(1600, 1000);
   restoreGeometry(WorkbenchSettings::value(WorkbenchSettings::WindowGeometry).toByteArray());
@@ -128,14 +136,19 @@ void MainWindow::saveSettings() const {
   WorkbenchSettings::setValue(WorkbenchSettings::Mode, QString::fromLatin1(modeKey(mode())));
   WorkbenchSettings::setValue(WorkbenchSettings::ExploreSplitter, explore_->splitter()->saveState());
   WorkbenchSettings::setValue(WorkbenchSettings::TimeLimitMinutes, run_->controls()->timeLimitMinutes());
-  WorkbenchSettings::setValue(WorkbenchSettings::Speed, run_->controls()->speed());
+  WorkbenchSettings::setValue(WorkbenchSettings::Speed, run_->controls()->simulationSpeed());
   run_->saveLayout();
   run_->setup()->saveSettings();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   saveSettings();
-  if (controller_->isRunning()) controller_->stop();
+  if (controller_->isRunning()) {
+    // No question asked: the trial is ended and recorded as aborted.
+    controller_->abort();
+    statusBar()->showMessage(
+        tr("Trial %1 was still running when the window closed: recorded as aborted.").arg(controller_->trialId()));
+  }
   QMainWindow::closeEvent(event);
 }
 

@@ -44,6 +44,7 @@ class MainWindow : public QMainWindow {
   ExplorePage* explore_;
   widgets::DeviceStatusStrip* statusStrip_;
   LiveTrialController* controller_;
+  QString lastFailure_;  // why the running trial failed, shown with its end
 };
 
 }  // namespace eiha::app

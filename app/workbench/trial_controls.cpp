@@ -5,6 +5,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QStyle>
 #include <QToolButton>
 
@@ -102,6 +103,10 @@ TrialControls::TrialControls(QWidget* parent) : QWidget(parent) {
 double TrialControls::speed() const { return speedCombo_->currentData().toDouble(); }
 
 void TrialControls::setSpeed(double factor) {
+  if (realTimeOnly_) {
+    simulationSpeed_ = factor;  // applied when the sources are simulated again
+    return;
+  }
   for (int i = 0; i < speedCombo_->count(); ++i)
     if (speedCombo_->itemData(i).toDouble() == factor) speedCombo_->setCurrentIndex(i);
 }
@@ -130,6 +135,23 @@ void TrialControls::setState(bool running, bool paused) {
 void TrialControls::setStartAllowed(bool allowed) {
   startAllowed_ = allowed;
   updateEnabled();
+}
+
+void TrialControls::setRealTimeOnly(bool on) {
+  if (on == realTimeOnly_) return;
+  if (on) {
+    simulationSpeed_ = speed();
+    setSpeed(1.0);
+  }
+  realTimeOnly_ = on;
+  auto* model = qobject_cast<QStandardItemModel*>(speedCombo_->model());
+  for (int i = 0; i < speedCombo_->count(); ++i) {
+    const bool allowed = !on || speeds()[i] == 1.0;
+    if (model) model->item(i)->setEnabled(allowed);
+    speedActions_[i]->setEnabled(allowed);
+  }
+  speedCombo_->setToolTip(on ? tr("Real devices run in real time (1x)") : QString());
+  if (!on) setSpeed(simulationSpeed_);
 }
 
 void TrialControls::updateEnabled() {

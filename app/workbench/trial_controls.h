@@ -43,6 +43,13 @@ class TrialControls : public QWidget {
   void setState(bool running, bool paused);
   /// Whether starting is possible (a valid setup).
   void setStartAllowed(bool allowed);
+  /// Real devices pace a trial with the wall clock: while on, the speed is 1x
+  /// and the other choices are disabled; turning it off brings the last
+  /// simulation speed back.
+  void setRealTimeOnly(bool on);
+  bool realTimeOnly() const { return realTimeOnly_; }
+  /// The simulation speed chosen (kept while real-time-only forces 1x), for the settings.
+  double simulationSpeed() const { return realTimeOnly_ ? simulationSpeed_ : speed(); }
   QString elapsedText() const;
   QString countdownText() const;
 
@@ -66,6 +73,8 @@ class TrialControls : public QWidget {
   bool running_ = false;
   bool paused_ = false;
   bool startAllowed_ = true;
+  bool realTimeOnly_ = false;
+  double simulationSpeed_ = 1.0;  // the choice to bring back after real-time-only
 };
 
 }  // namespace eiha::app

@@ -1,7 +1,9 @@
 #include "app/workbench/trial_setup_panel.h"
 
 #include <QComboBox>
+#include <QFileInfo>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QJsonDocument>
 #include <QLabel>
@@ -20,17 +22,106 @@ namespace eiha::app {
 namespace {
 constexpr int kValueColumn = 1;
 
-QComboBox* sourceCombo(QWidget* parent, const QStringList& choices, const QString& current) {
-  auto* combo = new QComboBox(parent);
-  combo->setEditable(true);
-  combo->addItems(choices);
-  combo->setCurrentText(current);
-  return combo;
+bool isWholeNumber(const QString& text) {
+  bool ok = false;
+  text.toUInt(&ok);
+  return ok;
 }
 
 // A dotted parameter name as validate() spells it: "stm.mem_length_s", "frame_rate_hz".
 QString dotted(const QString& group, const QString& key) { return group.isEmpty() ? key : group + '.' + key; }
 }  // namespace
+
+QString checkRobotCameraAddress(const QString& address) {
+  const QString a = address.trimmed();
+  if (a.isEmpty()) return QObject::tr("robot camera: give a camera index (0), a video file or a stream URL");
+  if (isWholeNumber(a) || a.contains(QLatin1String("://"))) return {};
+  if (!QFileInfo(a).isFile()) return QObject::tr("robot camera: no such video file \"%1\"").arg(a);
+  return {};
+}
+
+QString checkEyeTrackerAddress(const QString& address) {
+  const QString a = address.trimmed();
+  const QString scheme = QStringLiteral("pupil://");
+  if (a.isEmpty())
+    return QObject::tr("eye tracker: give pupil://HOST[:PORT] or a Pupil Player gaze_positions.csv[,SCENE_VIDEO]");
+  if (a.startsWith(scheme)) {
+    QString rest = a.mid(scheme.size());
+    if (rest.endsWith('/')) rest.chop(1);
+    const int colon = rest.lastIndexOf(':');
+    if (colon >= 0) {
+      bool ok = false;
+      const int port = rest.mid(colon + 1).toInt(&ok);
+      if (!ok || port <= 0 || port > 65535)
+        return QObject::tr("eye tracker: bad port \"%1\" in \"%2\" (1..65535)").arg(rest.mid(colon + 1), a);
+      rest = rest.left(colon);
+    }
+    if (rest.isEmpty()) return QObject::tr("eye tracker: no host in \"%1\" (pupil://HOST[:PORT])").arg(a);
+    try {
+      parsePupilSpec(a.toStdString());
+    } catch (const std::invalid_argument& error) {
+      return QObject::tr("eye tracker: %1").arg(QString::fromStdString(error.what()));
+    }
+    return {};
+  }
+  if (a.contains(QLatin1String("://")))
+    return QObject::tr("eye tracker: \"%1\" is not pupil://HOST[:PORT] nor a gaze CSV file").arg(a);
+  const int comma = a.indexOf(',');
+  const QString csv = a.left(comma);
+  if (!QFileInfo(csv).isFile()) return QObject::tr("eye tracker: no such gaze CSV file \"%1\"").arg(csv);
+  if (comma >= 0) {
+    const QString video = a.mid(comma + 1);
+    if (!QFileInfo(video).isFile()) return QObject::tr("eye tracker: no such scene video \"%1\"").arg(video);
+  }
+  return {};
+}
+
+QString checkDrumAddress(const QString& address) {
+  const QString a = address.trimmed();
+  const int colon = a.indexOf(':');
+  const QString kind = a.left(colon);
+  if (colon < 0 || (kind != QLatin1String("midi") && kind != QLatin1String("audio") && kind != QLatin1String("file")))
+    return QObject::tr("drum: \"%1\" must be midi:PORT_NAME, audio:DEVICE or file:PATH").arg(a);
+  if (kind == QLatin1String("file")) {
+    const QString path = a.mid(colon + 1);
+    if (path.isEmpty()) return QObject::tr("drum: file: needs the path of an audio file");
+    if (!QFileInfo(path).isFile()) return QObject::tr("drum: no such audio file \"%1\"").arg(path);
+  }
+  return {};
+}
+
+DeviceSourceChoice TrialSetupPanel::SourceRow::choice() const {
+  return {kind->currentData().toBool(), address->text().trimmed()};
+}
+
+void TrialSetupPanel::SourceRow::set(const DeviceSourceChoice& choice) {
+  address->setText(choice.address);
+  kind->setCurrentIndex(choice.real ? 1 : 0);
+  address->setEnabled(choice.real && kind->isEnabled());
+}
+
+TrialSetupPanel::SourceRow TrialSetupPanel::makeSourceRow(const QString& name, const QString& sourceSetting,
+                                                          const QString& addressSetting, const QString& placeholder,
+                                                          const QString& tip) {
+  SourceRow row;
+  row.kind = new QComboBox(this);
+  row.kind->setObjectName(name + QStringLiteral("SourceCombo"));
+  row.kind->addItem(tr("simulated"), false);
+  row.kind->addItem(tr("real"), true);
+  row.address = new QLineEdit(addressSetting, this);
+  row.address->setObjectName(name + QStringLiteral("AddressEdit"));
+  row.address->setPlaceholderText(placeholder);
+  row.address->setToolTip(tip);
+  row.kind->setToolTip(tip);
+  row.kind->setCurrentIndex(sourceSetting == QLatin1String("real") ? 1 : 0);
+  row.address->setEnabled(row.kind->currentIndex() == 1);
+  connect(row.kind, &QComboBox::currentIndexChanged, this, [this, address = row.address](int index) {
+    address->setEnabled(index == 1);
+    revalidate();
+  });
+  connect(row.address, &QLineEdit::textChanged, this, &TrialSetupPanel::revalidate);
+  return row;
+}
 
 TrialSetupPanel::TrialSetupPanel(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("trialSetupPanel"));
@@ -55,19 +146,37 @@ TrialSetupPanel::TrialSetupPanel(QWidget* parent) : QWidget(parent) {
   if (database.isEmpty()) database = QString::fromStdString(defaultDatabasePath());
   database_ = new QLineEdit(database, this);
   database_->setObjectName(QStringLiteral("databaseEdit"));
-  robotCamera_ = sourceCombo(this, {QStringLiteral("simulated"), QStringLiteral("camera:0")},
-                             WorkbenchSettings::value(WorkbenchSettings::RobotCameraSource).toString());
-  eyeTracker_ = sourceCombo(this, {QStringLiteral("simulated"), QStringLiteral("pupil:127.0.0.1:50020")},
-                            WorkbenchSettings::value(WorkbenchSettings::EyeTrackerSource).toString());
-  drum_ = sourceCombo(this, {QStringLiteral("simulated"), QStringLiteral("midi:0"), QStringLiteral("audio:default")},
-                      WorkbenchSettings::value(WorkbenchSettings::DrumSource).toString());
+  robotCamera_ = makeSourceRow(QStringLiteral("robotCamera"),
+                               WorkbenchSettings::value(WorkbenchSettings::RobotCameraSource).toString(),
+                               WorkbenchSettings::value(WorkbenchSettings::RobotCameraAddress).toString(),
+                               tr("index (0), video file or stream URL"),
+                               tr("Real robot camera: a device index (0), a video file or a stream URL "
+                                  "(rtsp://, http://). Face detection and the 8 x 8 image come from it."));
+  eyeTracker_ = makeSourceRow(QStringLiteral("eyeTracker"),
+                              WorkbenchSettings::value(WorkbenchSettings::EyeTrackerSource).toString(),
+                              WorkbenchSettings::value(WorkbenchSettings::EyeTrackerAddress).toString(),
+                              tr("pupil://HOST[:PORT] or gaze_positions.csv[,VIDEO]"),
+                              tr("Real eye tracker: Pupil Capture's network API at pupil://HOST[:PORT] "
+                                 "(port 50020 by default), or a Pupil Player gaze_positions.csv export with "
+                                 "its scene video after a comma. Attention comes from it."));
+  drum_ = makeSourceRow(QStringLiteral("drum"), WorkbenchSettings::value(WorkbenchSettings::DrumSource).toString(),
+                        WorkbenchSettings::value(WorkbenchSettings::DrumAddress).toString(),
+                        tr("midi:PORT_NAME, audio:DEVICE or file:PATH"),
+                        tr("Real drum: an e-drum's MIDI port (midi:NAME, part of the name is enough), an "
+                           "audio input (audio:DEVICE, audio: = the default input) or an audio file replayed "
+                           "on the trial clock (file:PATH). Beats come from it."));
   form->addRow(tr("Study"), study_);
   form->addRow(tr("Participant"), participant_);
   form->addRow(tr("Condition"), condition_);
   form->addRow(tr("Seed"), seed_);
-  form->addRow(tr("Robot camera"), robotCamera_);
-  form->addRow(tr("Eye tracker"), eyeTracker_);
-  form->addRow(tr("Drum"), drum_);
+  for (const auto& [label, row] : {std::pair{tr("Robot camera"), &robotCamera_},
+                                   std::pair{tr("Eye tracker"), &eyeTracker_}, std::pair{tr("Drum"), &drum_}}) {
+    auto* line = new QHBoxLayout();
+    line->setContentsMargins(0, 0, 0, 0);
+    line->addWidget(row->kind);
+    line->addWidget(row->address, 1);
+    form->addRow(label, line);
+  }
   form->addRow(tr("Database"), database_);
 
   parameters_ = new QTreeWidget(this);
@@ -199,6 +308,15 @@ void TrialSetupPanel::revalidate() {
   seed_->text().trimmed().toULongLong(&seedOk);
   if (!seedOk) problems << tr("seed must be a whole number 0..18446744073709551615 (got \"%1\")").arg(seed_->text());
   if (database_->text().trimmed().isEmpty()) problems << tr("database path must not be empty");
+  const std::pair<const SourceRow*, QString (*)(const QString&)> sources[] = {
+      {&robotCamera_, checkRobotCameraAddress}, {&eyeTracker_, checkEyeTrackerAddress}, {&drum_, checkDrumAddress}};
+  for (const auto& [row, check] : sources) {
+    if (!row->kind) continue;  // rows not built yet (constructor)
+    const DeviceSourceChoice choice = row->choice();
+    const QString problem = choice.real ? check(choice.address) : QString();
+    if (!problem.isEmpty()) problems << problem;
+    row->address->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("QLineEdit { background: #ffd0d0; }"));
+  }
   problems_ = problems;
 
   // Mark the offending parameter rows.
@@ -211,7 +329,21 @@ void TrialSetupPanel::revalidate() {
   problemLabel_->setText(problems_.join('\n'));
   problemLabel_->setVisible(!problems_.isEmpty());
   if (wasValid != problems_.isEmpty()) emit validityChanged(problems_.isEmpty());
+  if (robotCamera_.kind && usesRealSources() != anyRealShown_) {
+    anyRealShown_ = usesRealSources();
+    emit realSourcesChanged(anyRealShown_);
+  }
 }
+
+bool TrialSetupPanel::usesRealSources() const {
+  for (const SourceRow* row : {&robotCamera_, &eyeTracker_, &drum_})
+    if (row->kind && row->choice().real) return true;
+  return false;
+}
+
+void TrialSetupPanel::setRobotCameraSource(const DeviceSourceChoice& choice) { robotCamera_.set(choice); }
+void TrialSetupPanel::setEyeTrackerSource(const DeviceSourceChoice& choice) { eyeTracker_.set(choice); }
+void TrialSetupPanel::setDrumSource(const DeviceSourceChoice& choice) { drum_.set(choice); }
 
 std::optional<TrialRequest> TrialSetupPanel::request() {
   revalidate();
@@ -226,9 +358,21 @@ std::optional<TrialRequest> TrialSetupPanel::request() {
   request.info.parametersJson =
       QJsonDocument(parametersToJson(request.parameters)).toJson(QJsonDocument::Compact).toStdString();
   request.info.seed = seed_->text().trimmed().toULongLong();
-  request.robotCameraSource = robotCamera_->currentText().trimmed();
-  request.eyeTrackerSource = eyeTracker_->currentText().trimmed();
-  request.drumSource = drum_->currentText().trimmed();
+  const auto sourceText = [](const DeviceSourceChoice& c) { return c.real ? c.address : QStringLiteral("simulated"); };
+  const DeviceSourceChoice camera = robotCamera_.choice();
+  const DeviceSourceChoice eyeTracker = eyeTracker_.choice();
+  const DeviceSourceChoice drum = drum_.choice();
+  request.robotCameraSource = sourceText(camera);
+  request.eyeTrackerSource = sourceText(eyeTracker);
+  request.drumSource = sourceText(drum);
+  if (camera.real) request.devices.camera = camera.address.toStdString();
+  if (eyeTracker.real) {
+    if (eyeTracker.address.startsWith(QLatin1String("pupil://")))
+      request.devices.eyeTracker = eyeTracker.address.toStdString();
+    else
+      request.devices.gazeCsv = eyeTracker.address.toStdString();
+  }
+  if (drum.real) request.devices.drum = drum.address.toStdString();
   QJsonObject sources{{QStringLiteral("robot_camera"), request.robotCameraSource},
                       {QStringLiteral("eye_tracker"), request.eyeTrackerSource},
                       {QStringLiteral("drum"), request.drumSource}};
@@ -276,9 +420,15 @@ void TrialSetupPanel::saveSettings() const {
   WorkbenchSettings::setValue(WorkbenchSettings::Condition, condition());
   WorkbenchSettings::setValue(WorkbenchSettings::Seed, seed_->text());
   WorkbenchSettings::setValue(WorkbenchSettings::DatabasePath, database_->text());
-  WorkbenchSettings::setValue(WorkbenchSettings::RobotCameraSource, robotCamera_->currentText());
-  WorkbenchSettings::setValue(WorkbenchSettings::EyeTrackerSource, eyeTracker_->currentText());
-  WorkbenchSettings::setValue(WorkbenchSettings::DrumSource, drum_->currentText());
+  const auto kindText = [](const SourceRow& row) {
+    return row.choice().real ? QStringLiteral("real") : QStringLiteral("simulated");
+  };
+  WorkbenchSettings::setValue(WorkbenchSettings::RobotCameraSource, kindText(robotCamera_));
+  WorkbenchSettings::setValue(WorkbenchSettings::RobotCameraAddress, robotCamera_.address->text());
+  WorkbenchSettings::setValue(WorkbenchSettings::EyeTrackerSource, kindText(eyeTracker_));
+  WorkbenchSettings::setValue(WorkbenchSettings::EyeTrackerAddress, eyeTracker_.address->text());
+  WorkbenchSettings::setValue(WorkbenchSettings::DrumSource, kindText(drum_));
+  WorkbenchSettings::setValue(WorkbenchSettings::DrumAddress, drum_.address->text());
   QStringList problems;
   const QJsonObject json = editorsToJson(problems);
   WorkbenchSettings::setValue(
@@ -287,9 +437,12 @@ void TrialSetupPanel::saveSettings() const {
 }
 
 void TrialSetupPanel::setLocked(bool locked) {
-  for (QWidget* w : std::initializer_list<QWidget*>{study_, participant_, condition_, seed_, database_, robotCamera_,
-                                                    eyeTracker_, drum_, parameters_})
+  for (QWidget* w : std::initializer_list<QWidget*>{study_, participant_, condition_, seed_, database_, parameters_})
     w->setEnabled(!locked);
+  for (SourceRow* row : {&robotCamera_, &eyeTracker_, &drum_}) {
+    row->kind->setEnabled(!locked);
+    row->address->setEnabled(!locked && row->choice().real);
+  }
 }
 
 }  // namespace eiha::app

@@ -8,6 +8,7 @@
 #include <QStringList>
 #include <QWidget>
 
+#include "app/runtime/device_sources.h"
 #include "app/runtime/trial_observer.h"
 #include "core/engine_parameters.h"
 
@@ -25,8 +26,24 @@ struct TrialRequest {
   TrialInfo info;                           ///< study, participant, condition, parameters, seed, sources
   eiha::core::EngineParameters parameters;  ///< validated
   QString databasePath;                     ///< study database the trial is recorded to
-  QString robotCameraSource, eyeTrackerSource, drumSource;  ///< "simulated" or a device spec
+  QString robotCameraSource, eyeTrackerSource, drumSource;  ///< "simulated" or the real source's address
+  /// The real devices to build (DeviceSources); absent ones stay simulated.
+  DeviceSourceSpec devices;
+  bool usesRealSources() const { return devices.any(); }
 };
+
+/// One device's source as chosen in the setup: simulated, or a real device at `address`.
+struct DeviceSourceChoice {
+  bool real = false;
+  QString address;  ///< camera: index, file or URL; eye tracker: pupil://... or CSV[,VIDEO]; drum: midi:/audio:/file:
+};
+
+/// Checks a real source's address before a trial starts; returns the problem
+/// (naming the field: "robot camera: ...", "eye tracker: ...", "drum: ...") or
+/// an empty string. Files named must exist; Pupil ports must be 1..65535.
+QString checkRobotCameraAddress(const QString& address);
+QString checkEyeTrackerAddress(const QString& address);
+QString checkDrumAddress(const QString& address);
 
 /// Trial setup: study, participant pseudonym, condition preset (STM,
 /// truncated STM, no STM) with every engine parameter visible and editable,
@@ -53,6 +70,12 @@ class TrialSetupPanel : public QWidget {
   void setDatabasePath(const QString& path);
   QString databasePath() const;
   void setSeed(uint64_t seed);
+  /// Chooses each device's source (what the researcher picks and types in the panel).
+  void setRobotCameraSource(const DeviceSourceChoice& choice);
+  void setEyeTrackerSource(const DeviceSourceChoice& choice);
+  void setDrumSource(const DeviceSourceChoice& choice);
+  /// Whether at least one device is set to a real source (trials then run in real time).
+  bool usesRealSources() const;
   /// Saves the current choices to the settings.
   void saveSettings() const;
   /// Disables editing while a trial runs.
@@ -61,6 +84,8 @@ class TrialSetupPanel : public QWidget {
 
  signals:
   void validityChanged(bool valid);
+  /// At least one device switched to a real source (true) or all are simulated again (false).
+  void realSourcesChanged(bool anyReal);
 
  private:
   void loadParameters(const eiha::core::EngineParameters& parameters);
@@ -73,9 +98,19 @@ class TrialSetupPanel : public QWidget {
   QComboBox* condition_;
   QLineEdit* seed_;
   QLineEdit* database_;
-  QComboBox* robotCamera_;
-  QComboBox* eyeTracker_;
-  QComboBox* drum_;
+  /// One device's row: simulated / real, and the real source's address.
+  struct SourceRow {
+    QComboBox* kind = nullptr;
+    QLineEdit* address = nullptr;
+    DeviceSourceChoice choice() const;
+    void set(const DeviceSourceChoice& choice);
+  };
+  SourceRow makeSourceRow(const QString& name, const QString& sourceSetting, const QString& addressSetting,
+                          const QString& placeholder, const QString& tip);
+  SourceRow robotCamera_;
+  SourceRow eyeTracker_;
+  SourceRow drum_;
+  bool anyRealShown_ = false;
   QTreeWidget* parameters_;
   QLabel* problemLabel_;
   std::map<QString, QTreeWidgetItem*> items_;  // by dotted name

@@ -1,5 +1,7 @@
 #include "app/workbench/workbench_settings.h"
 
+#include <utility>
+
 namespace eiha::app {
 
 const SettingKey WorkbenchSettings::WindowGeometry{"window/geometry", QByteArray()};
@@ -13,8 +15,12 @@ const SettingKey WorkbenchSettings::Condition{"trial/condition", QStringLiteral(
 const SettingKey WorkbenchSettings::ParametersJson{"trial/parameters_json", QString()};
 const SettingKey WorkbenchSettings::Seed{"trial/seed", QStringLiteral("1")};
 const SettingKey WorkbenchSettings::RobotCameraSource{"sources/robot_camera", QStringLiteral("simulated")};
+const SettingKey WorkbenchSettings::RobotCameraAddress{"sources/robot_camera_address", QStringLiteral("0")};
 const SettingKey WorkbenchSettings::EyeTrackerSource{"sources/eye_tracker", QStringLiteral("simulated")};
+const SettingKey WorkbenchSettings::EyeTrackerAddress{"sources/eye_tracker_address",
+                                                      QStringLiteral("pupil://127.0.0.1:50020")};
 const SettingKey WorkbenchSettings::DrumSource{"sources/drum", QStringLiteral("simulated")};
+const SettingKey WorkbenchSettings::DrumAddress{"sources/drum_address", QStringLiteral("midi:")};
 const SettingKey WorkbenchSettings::DatabasePath{"trial/database", QString()};
 const SettingKey WorkbenchSettings::TimeLimitMinutes{"controls/time_limit_min", 10};
 const SettingKey WorkbenchSettings::Speed{"controls/speed", 1.0};
@@ -25,6 +31,19 @@ void WorkbenchSettings::migrate(QSettings& settings) {
   // Version 1 is the first layout of keys; later versions rename keys here.
   if (settings.value(QStringLiteral("settings_version")).toInt() < 1)
     settings.setValue(QStringLiteral("settings_version"), 1);
+  // Version 2: a device's source is "simulated" or "real"; a real source's address has its own key.
+  if (settings.value(QStringLiteral("settings_version")).toInt() < 2) {
+    for (const auto& [source, address] :
+         {std::pair{RobotCameraSource, RobotCameraAddress}, std::pair{EyeTrackerSource, EyeTrackerAddress},
+          std::pair{DrumSource, DrumAddress}}) {
+      const QString old = settings.value(QLatin1String(source.key)).toString();
+      if (!old.isEmpty() && old != QLatin1String("simulated") && old != QLatin1String("real")) {
+        settings.setValue(QLatin1String(address.key), old);
+        settings.setValue(QLatin1String(source.key), QStringLiteral("simulated"));
+      }
+    }
+    settings.setValue(QStringLiteral("settings_version"), 2);
+  }
 }
 
 QVariant WorkbenchSettings::value(const SettingKey& key) {

@@ -28,13 +28,16 @@ class WorkbenchSettings {
   // Trial setup (last choices)
   static const SettingKey Study;
   static const SettingKey Participant;
-  static const SettingKey Condition;          ///< stm, truncated, none
-  static const SettingKey ParametersJson;     ///< edited parameters, JSON text ("" = the condition's preset)
-  static const SettingKey Seed;               ///< decimal text of a uint64
-  static const SettingKey RobotCameraSource;  ///< "simulated" or a camera index / video file
-  static const SettingKey EyeTrackerSource;   ///< "simulated" or "pupil:<host>:<port>"
-  static const SettingKey DrumSource;         ///< "simulated", "midi:<port>" or "audio:<device>"
-  static const SettingKey DatabasePath;       ///< "" = app::defaultDatabasePath()
+  static const SettingKey Condition;           ///< stm, truncated, none
+  static const SettingKey ParametersJson;      ///< edited parameters, JSON text ("" = the condition's preset)
+  static const SettingKey Seed;                ///< decimal text of a uint64
+  static const SettingKey RobotCameraSource;   ///< "simulated" or "real"
+  static const SettingKey RobotCameraAddress;  ///< camera index, video file or stream URL
+  static const SettingKey EyeTrackerSource;    ///< "simulated" or "real"
+  static const SettingKey EyeTrackerAddress;   ///< "pupil://HOST[:PORT]" or "gaze_positions.csv[,SCENE_VIDEO]"
+  static const SettingKey DrumSource;          ///< "simulated" or "real"
+  static const SettingKey DrumAddress;         ///< "midi:PORT_NAME", "audio:DEVICE" or "file:PATH"
+  static const SettingKey DatabasePath;        ///< "" = app::defaultDatabasePath()
   // Controls
   static const SettingKey TimeLimitMinutes;  ///< trial time limit, minutes (paper: 10)
   static const SettingKey Speed;             ///< simulation speed factor: 1, 2, 5, 10 or 0 (as fast as possible)
@@ -42,7 +45,8 @@ class WorkbenchSettings {
   static const SettingKey MapColourMode;  ///< "value" or "action"
   static const SettingKey GridVisible;    ///< robot camera 8x8 grid overlay
 
-  /// Migrates keys of older versions to the current ones (version 1: nothing to rename).
+  /// Migrates keys of older versions to the current ones (version 2: a device source is
+  /// "simulated" or "real", its address a key of its own).
   static void migrate(QSettings& settings);
   static QVariant value(const SettingKey& key);
   static void setValue(const SettingKey& key, const QVariant& value);

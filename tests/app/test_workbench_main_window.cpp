@@ -114,15 +114,20 @@ TEST_F(WorkbenchWindow, SimulatedTrialRunsIsRecordedListedAndExplored) {
     options.recoverInterrupted = false;
     ASSERT_TRUE(database.open(databasePath_.toStdString(), options).ok());
     const auto trial = eiha::sessions::TrialDao(database.connection()).get(trialId);
-    EXPECT_EQ(trial.status, "aborted");  // stopped by the researcher before the limit
+    EXPECT_EQ(trial.status, "complete");  // the researcher's stop completes the trial
     EXPECT_TRUE(trial.endedAt.has_value());
+    // The outcome is computed as at the limit: both games with their learned flag.
+    ASSERT_TRUE(trial.outcomeJson.has_value());
+    EXPECT_NE(trial.outcomeJson->find("\"peekaboo\""), std::string::npos) << *trial.outcomeJson;
+    EXPECT_NE(trial.outcomeJson->find("\"drumming\""), std::string::npos) << *trial.outcomeJson;
     EXPECT_EQ(trial.seed, 7u);
     EXPECT_EQ(eiha::sessions::FrameDao(database.connection()).frameCount(trialId), finalSteps);
   }
   // ... and is listed in the browser.
   auto* browser = window.explorePage()->browser();
   EXPECT_EQ(browser->trialCount(), 1);
-  EXPECT_EQ(browser->text(trialId, eiha::app::SessionBrowser::StatusColumn), QStringLiteral("aborted"));
+  EXPECT_EQ(browser->text(trialId, eiha::app::SessionBrowser::StatusColumn), QStringLiteral("complete"));
+  EXPECT_FALSE(browser->text(trialId, eiha::app::SessionBrowser::LearnedColumn).isEmpty());
   EXPECT_EQ(browser->text(trialId, eiha::app::SessionBrowser::ConditionColumn), QStringLiteral("stm"));
 
   // Explore: the frame shown for a chosen time.
