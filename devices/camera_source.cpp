@@ -140,6 +140,13 @@ CameraFrame CameraSource::latestFrame() const {
   return latest_;
 }
 
+void CameraSource::takeImages(std::vector<SourceImage>& out) {
+  std::lock_guard lock(frameMutex_);
+  if (latestTaken_ || latest_.image.empty()) return;
+  out.push_back({"robot_camera", latest_.t_ms, latest_.image});
+  latestTaken_ = true;
+}
+
 QObject* CameraSource::createWorker() {
   auto* worker = new CameraWorker(config_, this);
   connect(
@@ -168,6 +175,7 @@ void CameraSource::onFrame(const CameraFrame& frame) {
     previousFace = !latest_.faces.empty();
     const bool first = latest_.image.empty();
     latest_ = frame;
+    latestTaken_ = false;
     if (first) previousFace = !face;  // announce the first state
   }
   if (face != previousFace) {

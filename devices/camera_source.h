@@ -97,6 +97,8 @@ class CameraSource : public LiveSource {
   CameraFrame latestFrame() const;
   /// Images processed since start. Thread safe.
   int64_t framesProcessed() const { return framesProcessed_.load(); }
+  /// The newest image as "robot_camera", once per image. Thread safe.
+  void takeImages(std::vector<SourceImage>& out) override;
 
  signals:
   /// Every processed image, emitted from the camera thread (queued to receivers elsewhere).
@@ -114,6 +116,7 @@ class CameraSource : public LiveSource {
   const CameraConfig config_;  // immutable
   mutable std::mutex frameMutex_;
   CameraFrame latest_;  // guarded by frameMutex_
+  bool latestTaken_ = true;  // guarded by frameMutex_
   std::atomic<int64_t> framesProcessed_{0};
 };
 

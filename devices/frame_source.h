@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/mat.hpp>
+
 #include "core/sensor_layout.h"
 #include "core/sensorimotor_frame.h"
 #include "core/trial_event.h"
@@ -15,6 +17,13 @@ enum class DeviceState { Connecting, Live, Lost, Reconnecting, Stopped };
 
 /// "connecting", "live", "lost", "reconnecting", "stopped".
 const char* deviceStateName(DeviceState state);
+
+/// A camera image a source produced, for video recording and views.
+struct SourceImage {
+  std::string kind;  ///< "robot_camera" (the robot's eye) or "scene_camera" (the eye tracker's scene view)
+  int64_t t_ms = 0;  ///< session clock when the image was taken
+  cv::Mat bgr;       ///< 8-bit BGR image (shared, do not modify)
+};
 
 /// A source of some of the sensorimotor variables (camera: image_00..63 and
 /// face_detected; eye tracker: attention; drum: beat_detected; the simulation:
@@ -34,6 +43,9 @@ class FrameSource {
                       std::vector<eiha::core::TrialEvent>& events) = 0;
   /// Current connection state. Thread safe.
   virtual DeviceState state() const = 0;
+  /// Appends the newest camera image produced since the last call, if any (sources
+  /// without a camera add nothing). Thread safe and non-blocking; called on the trial thread.
+  virtual void takeImages(std::vector<SourceImage>& out) { (void)out; }
 };
 
 }  // namespace eiha::devices

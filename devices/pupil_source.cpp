@@ -365,9 +365,24 @@ std::optional<double> PupilSource::clockOffset_s() const {
   return worker ? worker->clockOffset_s() : std::nullopt;
 }
 
+void PupilSource::takeImages(std::vector<SourceImage>& out) {
+  std::lock_guard lock(sceneMutex_);
+  if (sceneTaken_ || latestScene_.bgr.empty()) return;
+  out.push_back(latestScene_);
+  sceneTaken_ = true;
+}
+
 QObject* PupilSource::createWorker() {
   auto* worker = new PupilWorker(config_, this);
   connect(worker, &PupilWorker::sceneFrameProcessed, this, &PupilSource::sceneFrameProcessed, Qt::DirectConnection);
+  connect(
+      worker, &PupilWorker::sceneFrameProcessed, this,
+      [this](const CameraFrame& frame) {
+        std::lock_guard lock(sceneMutex_);
+        latestScene_ = {"scene_camera", frame.t_ms, frame.image};
+        sceneTaken_ = false;
+      },
+      Qt::DirectConnection);
   std::lock_guard lock(statsMutex_);
   worker_.store(worker);
   return worker;

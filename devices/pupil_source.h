@@ -131,6 +131,8 @@ class PupilSource : public LiveSource {
   /// Pupil time minus session time (s) from the last clock sync, nullopt when not connected. Thread safe.
   std::optional<double> clockOffset_s() const;
   const PupilConfig& config() const { return config_; }
+  /// The newest scene image as "scene_camera", once per image. Thread safe.
+  void takeImages(std::vector<SourceImage>& out) override;
 
  signals:
   /// Scene images with face boxes (from the eye-tracker thread), for video recording and views.
@@ -147,6 +149,9 @@ class PupilSource : public LiveSource {
   std::atomic<PupilWorker*> worker_{nullptr};  // set on start, cleared on stop
   mutable std::mutex statsMutex_;
   PupilTrafficStats finalStats_;  // kept after stop
+  std::mutex sceneMutex_;
+  SourceImage latestScene_;   // guarded by sceneMutex_
+  bool sceneTaken_ = true;    // guarded by sceneMutex_
 };
 
 }  // namespace eiha::devices

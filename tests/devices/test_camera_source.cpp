@@ -97,3 +97,32 @@ TEST(CameraSource, UnopenableSourceIsLostWithAReasonNamingIt) {
   ASSERT_FALSE(events.empty());
   EXPECT_EQ(events.front().kind, "device_lost");
 }
+
+// Recording takes each camera image once, as "robot_camera", as the camera decoded it.
+TEST(CameraSource, TakeImagesHandsOverEachNewImageOnce) {
+  CameraConfig config;
+  config.source = kVideo;
+  config.realTime = true;
+  config.loopFile = true;
+  CameraSource camera(config);
+  std::vector<SourceImage> images;
+  camera.takeImages(images);
+  EXPECT_TRUE(images.empty());  // nothing before the first image
+  camera.start(SessionClock());
+  ASSERT_TRUE(waitUntil([&] { return camera.framesProcessed() >= 2; }));
+  camera.takeImages(images);
+  ASSERT_EQ(images.size(), 1u);
+  EXPECT_EQ(images[0].kind, "robot_camera");
+  const cv::Mat latest = camera.latestFrame().image;
+  EXPECT_EQ(images[0].bgr.cols, latest.cols);
+  EXPECT_EQ(images[0].bgr.type(), CV_8UC3);
+  const int64_t before = camera.framesProcessed();
+  camera.stop();
+  images.clear();
+  camera.takeImages(images);
+  // At most the one image processed after the first take and before stop.
+  EXPECT_LE(images.size(), camera.framesProcessed() > before ? 1u : 0u);
+  images.clear();
+  camera.takeImages(images);
+  EXPECT_TRUE(images.empty());  // taken already
+}
