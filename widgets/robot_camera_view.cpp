@@ -28,6 +28,11 @@ void RobotCameraView::setFaceBox(std::optional<QRectF> box) {
   update();
 }
 
+void RobotCameraView::setFaceDetected(std::optional<bool> detected) {
+  faceDetected_ = detected;
+  update();
+}
+
 void RobotCameraView::setGridCells(std::vector<double> intensities) {
   if (intensities.size() != static_cast<size_t>(kGrid * kGrid)) intensities.clear();
   gridCells_ = std::move(intensities);
@@ -84,9 +89,13 @@ void RobotCameraView::paintOverlay(QPainter& painter, const QTransform& imageToW
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(box);
     painter.drawText(box.topLeft() + QPointF(2, -4), tr("face"));
+  } else if (hasImage() && faceDetected_ == true) {
+    painter.setPen(QColor(0x3c, 0xe0, 0x5a));
+    painter.drawText(frame.adjusted(6, 4, -6, -4), Qt::AlignLeft | Qt::AlignTop, tr("recorded: face_detected = 1"));
   } else if (hasImage()) {
     painter.setPen(QColor(0xff, 0xb0, 0x40));
-    painter.drawText(frame.adjusted(6, 4, -6, -4), Qt::AlignLeft | Qt::AlignTop, tr("no face"));
+    painter.drawText(frame.adjusted(6, 4, -6, -4), Qt::AlignLeft | Qt::AlignTop,
+                     faceDetected_ == false ? tr("recorded: face_detected = 0") : tr("no face"));
   }
 }
 

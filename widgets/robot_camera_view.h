@@ -21,6 +21,11 @@ class RobotCameraView : public ImageView {
   /// Detected face box in image pixels, or nullopt when no face is detected.
   void setFaceBox(std::optional<QRectF> box);
   std::optional<QRectF> faceBox() const { return faceBox_; }
+  /// The engine's face_detected value for the image when its box is not
+  /// known (recorded trials keep the value, not the box): true, false, or
+  /// nullopt (unknown / missing). Only shown while there is no face box.
+  void setFaceDetected(std::optional<bool> detected);
+  std::optional<bool> faceDetected() const { return faceDetected_; }
   /// The 64 grid intensities (0..255, row-major, image_00 = top left); other sizes clear the inset.
   void setGridCells(std::vector<double> intensities);
   const std::vector<double>& gridCells() const { return gridCells_; }
@@ -40,6 +45,7 @@ class RobotCameraView : public ImageView {
 
  private:
   std::optional<QRectF> faceBox_;
+  std::optional<bool> faceDetected_;
   std::vector<double> gridCells_;
   bool gridVisible_ = true;
   QToolButton* gridToggle_;

@@ -13,6 +13,8 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 #include <opencv2/videoio.hpp>
 
 #include "app/workbench/live_batch.h"
@@ -20,6 +22,7 @@
 #include "core/action_repertoire.h"
 #include "core/analysis/interaction_log.h"
 #include "core/analysis/turn_analysis.h"
+#include "core/sensor_layout.h"
 #include "widgets/action_timeline.h"
 #include "widgets/drum_strip.h"
 #include "widgets/experience_map_view.h"
@@ -246,6 +249,13 @@ void ExplorePage::setTime(double t_s) {
   drum_->setCursor(t_s);
   std::vector<double> grid(frame.raw.begin(), frame.raw.begin() + std::min<size_t>(64, frame.raw.size()));
   camera_->setGridCells(grid);
+  // The recorded face_detected of this frame (the box itself is not recorded).
+  static const core::SensorLayout layout = core::SensorLayout::paperDefault();
+  static const size_t faceIndex = layout.require("face_detected");
+  std::optional<bool> faceDetected;
+  if (frame.raw.size() == layout.size() && !std::isnan(frame.raw[faceIndex]))
+    faceDetected = frame.raw[faceIndex] >= 0.5;
+  camera_->setFaceDetected(faceDetected);
   if (const auto index = data_->videoFrameAt(t_ms)) {
     shownVideoFrame_ = index;
     showVideoFrame(*index);

@@ -96,6 +96,7 @@ DeviceSourceChoice TrialSetupPanel::SourceRow::choice() const {
 
 void TrialSetupPanel::SourceRow::set(const DeviceSourceChoice& choice) {
   address->setText(choice.address);
+  address->setCursorPosition(0);  // the start of a long address reads best
   kind->setCurrentIndex(choice.real ? 1 : 0);
   address->setEnabled(choice.real && kind->isEnabled());
 }
@@ -111,6 +112,7 @@ TrialSetupPanel::SourceRow TrialSetupPanel::makeSourceRow(const QString& name, c
   row.address = new QLineEdit(addressSetting, this);
   row.address->setObjectName(name + QStringLiteral("AddressEdit"));
   row.address->setPlaceholderText(placeholder);
+  row.address->setCursorPosition(0);
   row.address->setToolTip(tip);
   row.kind->setToolTip(tip);
   row.kind->setCurrentIndex(sourceSetting == QLatin1String("real") ? 1 : 0);

@@ -25,6 +25,7 @@
 #include "app/workbench/session_browser.h"
 #include "app/workbench/trial_controls.h"
 #include "app/workbench/trial_setup_panel.h"
+#include "core/sensor_layout.h"
 #include "sessions/database.h"
 #include "sessions/frame_dao.h"
 #include "sessions/trial_dao.h"
@@ -147,6 +148,10 @@ TEST_F(WorkbenchWindow, SimulatedTrialRunsIsRecordedListedAndExplored) {
   ASSERT_NE(shownFrame, frames.end());
   EXPECT_LE(shownFrame->t_ms, 12300);
   EXPECT_GT(shownFrame->t_ms, 12200);
+  // The camera view states the recorded face_detected of that frame (its box is not recorded).
+  const size_t faceIndex = eiha::core::SensorLayout::paperDefault().require("face_detected");
+  ASSERT_TRUE(explore->camera()->faceDetected().has_value());
+  EXPECT_EQ(*explore->camera()->faceDetected(), shownFrame->raw[faceIndex] == 1.0f);
   EXPECT_GT(explore->map()->pointCount(), 0u);
   EXPECT_EQ(explore->table()->rowCount(), static_cast<int>(explore->map()->pointCount()));
   EXPECT_EQ(explore->scores()->sampleCount(), finalSteps);
