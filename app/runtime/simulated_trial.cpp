@@ -89,11 +89,17 @@ bool SimulatedTrial::stepFrame() {
     world_->startAction(t, *chosen, scratch_);
     for (const auto& e : scratch_) publish(e);
   }
-  if (world_->rendersImages()) {
-    for (TrialObserver* o : observers_) {
-      if (!world_->robotCameraImage().empty()) o->videoFrame("robot_camera", t, world_->robotCameraImage());
-      if (!world_->sceneImage().empty()) o->videoFrame("scene_camera", t, world_->sceneImage());
-    }
+  // Camera images: a real source's images replace the rendered ones of the same kind.
+  images_.clear();
+  for (const auto& source : config_.extraSources) source->takeImages(images_);
+  for (const auto& image : images_) realImageKinds_.insert(image.kind);
+  for (TrialObserver* o : observers_) {
+    for (const auto& image : images_) o->videoFrame(image.kind, t, image.bgr);
+    if (!world_->rendersImages()) continue;
+    if (!world_->robotCameraImage().empty() && !realImageKinds_.count("robot_camera"))
+      o->videoFrame("robot_camera", t, world_->robotCameraImage());
+    if (!world_->sceneImage().empty() && !realImageKinds_.count("scene_camera"))
+      o->videoFrame("scene_camera", t, world_->sceneImage());
   }
   ++frame_;
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,8 @@ class SimulatedTrial {
   std::vector<TrialObserver*> observers_;
   eiha::core::SensorimotorFrame frame_values_;
   std::vector<eiha::core::TrialEvent> scratch_;
+  std::vector<eiha::devices::SourceImage> images_;  // camera images of the real sources this frame
+  std::set<std::string> realImageKinds_;             // kinds a real source has delivered so far
   std::vector<eiha::core::TrialEvent> events_;
   eiha::core::InteractionLogBuilder log_;
   eiha::core::TurnAnalysis turns_;

@@ -154,6 +154,44 @@ TEST(SimulatedTrial, RealPerceptionRendersAndSendsBothCameras) {
   EXPECT_TRUE(trial.robotFaceBox().has_value());
 }
 
+namespace {
+/// A camera that delivers a new 160x120 image on every other frame.
+struct EveryOtherFrameCamera : eiha::devices::FrameSource {
+  int calls = 0;
+  std::string name() const override { return "camera"; }
+  std::vector<std::string> variables() const override { return {"face_detected"}; }
+  void sample(int64_t, const eiha::core::SensorLayout&, eiha::core::SensorimotorFrame&,
+              std::vector<eiha::core::TrialEvent>&) override {}
+  eiha::devices::DeviceState state() const override { return eiha::devices::DeviceState::Live; }
+  void takeImages(std::vector<eiha::devices::SourceImage>& out) override {
+    if (calls++ % 2 == 0) out.push_back({"robot_camera", 0, cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0))});
+  }
+};
+}  // namespace
+
+// A real camera's images go to the observers (the recorder's video) in place of the
+// rendered robot camera; the rendered scene camera stays. 3 s = 31 frames: the camera
+// delivers on frames 0, 2, ..., 30 = 16 images and no rendered robot-camera image is sent.
+TEST(SimulatedTrial, RealCameraImagesReplaceTheRenderedOnes) {
+  SimulatedTrialConfig config = trialConfigFor("stm", 5, 3.0 / 60.0, eiha::devices::SimPerception::Real);
+  config.extraSources.push_back(std::make_shared<EveryOtherFrameCamera>());
+  SimulatedTrial trial(config);
+  Collector c;
+  trial.addObserver(&c);
+  trial.runToEnd();
+  int robot = 0, scene = 0;
+  for (const auto& [kind, size] : c.videos) {
+    if (kind == "robot_camera") {
+      ++robot;
+      EXPECT_EQ(size, cv::Size(160, 120));
+    } else if (kind == "scene_camera") {
+      ++scene;
+    }
+  }
+  EXPECT_EQ(robot, 16);
+  EXPECT_EQ(scene, 31);
+}
+
 // The experiment's results do not depend on the number of worker threads.
 TEST(Experiment, DeterministicAcrossJobs) {
   ExperimentConfig config;
