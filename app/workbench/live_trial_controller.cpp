@@ -92,6 +92,7 @@ void LiveTrialController::setPaused(bool paused) {
   page_->controls()->setState(true, paused);
   QMetaObject::invokeMethod(
       worker_, [worker = worker_, paused] { worker->setPaused(paused); }, Qt::QueuedConnection);
+  emit pausedChanged(paused);
 }
 
 void LiveTrialController::stop() {

@@ -51,6 +51,8 @@ class LiveTrialController : public QObject {
   /// The views were fed up to this many steps (emitted at most ~30 times per second).
   void stepsShownChanged(qint64 steps);
   void trialStarted(qint64 trialId);
+  /// The running trial was paused (true) or resumed (false).
+  void pausedChanged(bool paused);
   /// The trial ended and its record is complete.
   void trialFinished(const QString& status, const QString& outcomeJson, qint64 trialId);
   void trialFailed(const QString& message);

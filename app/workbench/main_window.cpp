@@ -92,7 +92,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   connect(controller_, &LiveTrialController::trialStarted, this, [this](qint64 id) {
     lastFailure_.clear();
+    liveTrialId_ = id;
     statusBar()->showMessage(tr("Trial %1 running, recorded to %2").arg(id).arg(run_->setup()->databasePath()));
+  });
+  connect(controller_, &LiveTrialController::pausedChanged, this, [this](bool paused) {
+    statusBar()->showMessage(paused ? tr("Trial %1 paused (Space resumes), recorded to %2")
+                                          .arg(liveTrialId_)
+                                          .arg(run_->setup()->databasePath())
+                                    : tr("Trial %1 running, recorded to %2")
+                                          .arg(liveTrialId_)
+                                          .arg(run_->setup()->databasePath()));
   });
   connect(controller_, &LiveTrialController::trialFinished, this,
           [this](const QString& status, const QString&, qint64 id) {

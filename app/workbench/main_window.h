@@ -45,6 +45,7 @@ class MainWindow : public QMainWindow {
   widgets::DeviceStatusStrip* statusStrip_;
   LiveTrialController* controller_;
   QString lastFailure_;  // why the running trial failed, shown with its end
+  qint64 liveTrialId_ = 0;  // id of the trial running in Run mode (0 = none)
 };
 
 }  // namespace eiha::app
