@@ -28,6 +28,16 @@ struct Collector : TrialObserver {
   void videoFrame(const std::string& kind, int64_t, const cv::Mat& bgr) override {
     videos.emplace_back(kind, bgr.size());
   }
+  /// Number of video frames of `kind`, each expected to be of `size`.
+  int videosOf(const std::string& kind, cv::Size size) const {
+    int n = 0;
+    for (const auto& [k, s] : videos) {
+      if (k != kind) continue;
+      ++n;
+      EXPECT_EQ(s, size) << kind;
+    }
+    return n;
+  }
 };
 
 SimulatedTrialConfig shortTrial(double seconds, uint64_t seed, const std::string& condition = "stm") {
@@ -138,18 +148,8 @@ TEST(SimulatedTrial, RealPerceptionRendersAndSendsBothCameras) {
   Collector c;
   trial.addObserver(&c);
   trial.runToEnd();
-  int robot = 0, scene = 0;
-  for (const auto& [kind, size] : c.videos) {
-    if (kind == "robot_camera") {
-      ++robot;
-      EXPECT_EQ(size, cv::Size(320, 240));
-    } else if (kind == "scene_camera") {
-      ++scene;
-      EXPECT_EQ(size, cv::Size(640, 480));
-    }
-  }
-  EXPECT_EQ(robot, 31);
-  EXPECT_EQ(scene, 31);
+  EXPECT_EQ(c.videosOf("robot_camera", cv::Size(320, 240)), 31);
+  EXPECT_EQ(c.videosOf("scene_camera", cv::Size(640, 480)), 31);
   EXPECT_EQ(trial.robotCameraImage().size(), cv::Size(320, 240));
   EXPECT_TRUE(trial.robotFaceBox().has_value());
 }
@@ -179,17 +179,8 @@ TEST(SimulatedTrial, RealCameraImagesReplaceTheRenderedOnes) {
   Collector c;
   trial.addObserver(&c);
   trial.runToEnd();
-  int robot = 0, scene = 0;
-  for (const auto& [kind, size] : c.videos) {
-    if (kind == "robot_camera") {
-      ++robot;
-      EXPECT_EQ(size, cv::Size(160, 120));
-    } else if (kind == "scene_camera") {
-      ++scene;
-    }
-  }
-  EXPECT_EQ(robot, 16);
-  EXPECT_EQ(scene, 31);
+  EXPECT_EQ(c.videosOf("robot_camera", cv::Size(160, 120)), 16);
+  EXPECT_EQ(c.videosOf("scene_camera", cv::Size(640, 480)), 31);
 }
 
 // The experiment's results do not depend on the number of worker threads.

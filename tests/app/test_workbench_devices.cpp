@@ -24,6 +24,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "tests/app/support_workbench_fixture.h"
 #include "app/workbench/explore_data.h"
 #include "app/workbench/live_trial_controller.h"
 #include "app/workbench/main_window.h"
@@ -47,26 +48,7 @@ using eiha::app::MainWindow;
 
 const QString kVideo = QStringLiteral(EIHA_TEST_DATA_DIR "/video/Megamind.avi");
 
-class WorkbenchDevices : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ASSERT_TRUE(directory_.isValid());
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, directory_.path());
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    QCoreApplication::setOrganizationName(QStringLiteral("eiha-test-%1").arg(QString::fromLatin1(test->name())));
-    databasePath_ = directory_.filePath(QStringLiteral("study.sqlite"));
-  }
-
-  static QToolButton* buttonOf(QWidget* parent, QAction* action) {
-    for (auto* button : parent->findChildren<QToolButton*>())
-      if (button->defaultAction() == action) return button;
-    return nullptr;
-  }
-
-  QTemporaryDir directory_;
-  QString databasePath_;
-};
+class WorkbenchDevices : public eiha::app::testing::WorkbenchTest {};
 
 /// The 8x8 intensity image computed here independently of devices/intensity_grid:
 /// mean of 0.3 R + 0.59 G + 0.11 B per cell, cell borders at floor(k * size / 8).

@@ -18,6 +18,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "tests/app/support_workbench_fixture.h"
 #include "app/workbench/explore_page.h"
 #include "app/workbench/live_trial_controller.h"
 #include "app/workbench/main_window.h"
@@ -42,26 +43,7 @@ namespace {
 
 using eiha::app::MainWindow;
 
-class WorkbenchWindow : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ASSERT_TRUE(directory_.isValid());
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, directory_.path());
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    QCoreApplication::setOrganizationName(QStringLiteral("eiha-test-%1").arg(QString::fromLatin1(test->name())));
-    databasePath_ = directory_.filePath(QStringLiteral("study.sqlite"));
-  }
-
-  static QToolButton* buttonOf(QWidget* parent, QAction* action) {
-    for (auto* button : parent->findChildren<QToolButton*>())
-      if (button->defaultAction() == action) return button;
-    return nullptr;
-  }
-
-  QTemporaryDir directory_;
-  QString databasePath_;
-};
+class WorkbenchWindow : public eiha::app::testing::WorkbenchTest {};
 
 TEST_F(WorkbenchWindow, SimulatedTrialRunsIsRecordedListedAndExplored) {
   MainWindow window;

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 
+#include "tests/app/support_workbench_fixture.h"
 #include "app/runtime/simulated_trial.h"
 #include "app/runtime/trial_recording.h"
 #include "app/workbench/explore_page.h"
@@ -33,17 +34,8 @@ namespace {
 
 using eiha::app::MainWindow;
 
-class WorkbenchSessions : public ::testing::Test {
+class WorkbenchSessions : public eiha::app::testing::WorkbenchTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(directory_.isValid());
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, directory_.path());
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    QCoreApplication::setOrganizationName(QStringLiteral("eiha-test-%1").arg(QString::fromLatin1(test->name())));
-    databasePath_ = directory_.filePath(QStringLiteral("study.sqlite"));
-  }
-
   eiha::sessions::TrialRow trialRow(int64_t id) {
     eiha::sessions::Database database;
     eiha::sessions::StoreOptions options;
@@ -51,9 +43,6 @@ class WorkbenchSessions : public ::testing::Test {
     EXPECT_TRUE(database.open(databasePath_.toStdString(), options).ok());
     return eiha::sessions::TrialDao(database.connection()).get(id);
   }
-
-  QTemporaryDir directory_;
-  QString databasePath_;
 };
 
 TEST_F(WorkbenchSessions, InterruptedTrialIsListedAsSuchAndOpensInExplore) {
