@@ -97,6 +97,7 @@ class CameraSource : public LiveSource {
   CameraFrame latestFrame() const;
   /// Images processed since start. Thread safe.
   int64_t framesProcessed() const { return framesProcessed_.load(); }
+  std::vector<std::string> replacesImageKinds() const override { return {"robot_camera"}; }
   /// The newest image as "robot_camera", once per image. Thread safe.
   void takeImages(std::vector<SourceImage>& out) override;
 

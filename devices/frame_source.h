@@ -43,6 +43,9 @@ class FrameSource {
                       std::vector<eiha::core::TrialEvent>& events) = 0;
   /// Current connection state. Thread safe.
   virtual DeviceState state() const = 0;
+  /// Camera kinds ("robot_camera", "scene_camera") whose rendered images this source
+  /// replaces for the whole trial, whether or not it has delivered an image yet.
+  virtual std::vector<std::string> replacesImageKinds() const { return {}; }
   /// Appends the newest camera image produced since the last call, if any (sources
   /// without a camera add nothing). Thread safe and non-blocking; called on the trial thread.
   virtual void takeImages(std::vector<SourceImage>& out) { (void)out; }

@@ -46,6 +46,9 @@ class GazeCsvReplaySource : public LiveSource {
 
   void sample(int64_t t_ms, const eiha::core::SensorLayout& layout, eiha::core::SensorimotorFrame& frame,
               std::vector<eiha::core::TrialEvent>& events) override;
+  /// The replayed eye tracker stands for the scene camera: the simulation's rendered
+  /// scene (with its simulated gaze) is not recorded beside the replayed gaze.
+  std::vector<std::string> replacesImageKinds() const override { return {"scene_camera"}; }
 
   // --- called from the worker (thread safe) ---
   void setRows(std::vector<GazeCsvRow> rows);

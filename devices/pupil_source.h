@@ -131,6 +131,7 @@ class PupilSource : public LiveSource {
   /// Pupil time minus session time (s) from the last clock sync, nullopt when not connected. Thread safe.
   std::optional<double> clockOffset_s() const;
   const PupilConfig& config() const { return config_; }
+  std::vector<std::string> replacesImageKinds() const override { return {"scene_camera"}; }
   /// The newest scene image as "scene_camera", once per image. Thread safe.
   void takeImages(std::vector<SourceImage>& out) override;
 

@@ -26,6 +26,8 @@ SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(
   world_ = std::make_unique<eiha::devices::SimulatedWorld>(eiha::devices::ActionLibrary::load(), config_.partner,
                                                            config_.sensors, eiha::core::deriveSeed(config_.seed, 1));
   frame_values_.values.assign(agent_->layout().size(), eiha::core::SensorimotorFrame::missing());
+  for (const auto& source : config_.extraSources)
+    for (const std::string& kind : source->replacesImageKinds()) realImageKinds_.insert(kind);
 
   info_.study = config_.study;
   info_.participant = config_.participant;
@@ -92,7 +94,6 @@ bool SimulatedTrial::stepFrame() {
   // Camera images: a real source's images replace the rendered ones of the same kind.
   images_.clear();
   for (const auto& source : config_.extraSources) source->takeImages(images_);
-  for (const auto& image : images_) realImageKinds_.insert(image.kind);
   for (TrialObserver* o : observers_) {
     for (const auto& image : images_) o->videoFrame(image.kind, t, image.bgr);
     if (!world_->rendersImages()) continue;

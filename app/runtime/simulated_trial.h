@@ -118,7 +118,7 @@ class SimulatedTrial {
   eiha::core::SensorimotorFrame frame_values_;
   std::vector<eiha::core::TrialEvent> scratch_;
   std::vector<eiha::devices::SourceImage> images_;  // camera images of the real sources this frame
-  std::set<std::string> realImageKinds_;             // kinds a real source has delivered so far
+  std::set<std::string> realImageKinds_;             // camera kinds the real sources replace (fixed at construction)
   std::vector<eiha::core::TrialEvent> events_;
   eiha::core::InteractionLogBuilder log_;
   eiha::core::TurnAnalysis turns_;

@@ -87,51 +87,6 @@ class LiveTrialWorker::Feed : public TrialObserver {
   LiveTrialWorker& worker_;
 };
 
-/// The recorder as the trial sees it: passes everything on, except that
-/// the images of a real camera (and a real eye tracker's scene) replace the
-/// simulated ones in the recorded video, one per engine step when new.
-class LiveTrialWorker::RecordingTap : public TrialObserver {
- public:
-  RecordingTap(LiveTrialWorker& worker, TrialObserver& recorder) : worker_(worker), recorder_(recorder) {}
-  void trialStarted(const TrialInfo& info, const core::SensorLayout& layout) override {
-    recorder_.trialStarted(info, layout);
-  }
-  void agentStepped(const core::AgentSnapshot& snapshot) override {
-    recorder_.agentStepped(snapshot);
-    if (worker_.camera_) {
-      const devices::CameraFrame frame = worker_.camera_->latestFrame();
-      if (!frame.image.empty() && frame.index != cameraRecorded_) {
-        cameraRecorded_ = frame.index;
-        recorder_.videoFrame("robot_camera", snapshot.t_ms, frame.image);
-      }
-    }
-    if (worker_.pupil_) {
-      cv::Mat scene;
-      {
-        std::lock_guard lock(worker_.sceneMutex_);
-        if (worker_.sceneCount_ != sceneRecorded_) {
-          sceneRecorded_ = worker_.sceneCount_;
-          scene = worker_.sceneLatest_.image;
-        }
-      }
-      if (!scene.empty()) recorder_.videoFrame("scene_camera", snapshot.t_ms, scene);
-    }
-  }
-  void eventHappened(const core::TrialEvent& event) override { recorder_.eventHappened(event); }
-  void trialEnded(const TrialEnd& end) override { recorder_.trialEnded(end); }
-  void videoFrame(const std::string& kind, int64_t t_ms, const cv::Mat& bgr) override {
-    if (kind == "robot_camera" && worker_.camera_) return;  // the real camera's images are recorded instead
-    if (kind == "scene_camera" && (worker_.pupil_ || worker_.gazeReplay_)) return;
-    recorder_.videoFrame(kind, t_ms, bgr);
-  }
-
- private:
-  LiveTrialWorker& worker_;
-  TrialObserver& recorder_;
-  int64_t cameraRecorded_ = -1;
-  int64_t sceneRecorded_ = 0;
-};
-
 LiveTrialWorker::LiveTrialWorker() { qRegisterMetaType<eiha::app::TrialRequest>(); }
 
 LiveTrialWorker::~LiveTrialWorker() {
@@ -168,15 +123,13 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
     feed_ = std::make_unique<Feed>(*this);
     recorder_ = makeTrialRecorder(request.databasePath.toStdString());
     recording_ = dynamic_cast<TrialRecording*>(recorder_.get());
-    tap_ = std::make_unique<RecordingTap>(*this, *recorder_);
     trial_->addObserver(feed_.get());
-    trial_->addObserver(tap_.get());
+    trial_->addObserver(recorder_.get());  // real cameras' images replace the rendered ones (SimulatedTrial)
     if (devices_) trial_->addObserver(devices_->markerObserver());  // trial markers to Pupil Capture
     trial_->setRenderImages(true);
     trial_->start();
   } catch (const std::exception& error) {
     trial_.reset();
-    tap_.reset();
     recorder_.reset();
     recording_ = nullptr;
     feed_.reset();
@@ -464,7 +417,6 @@ void LiveTrialWorker::finishTrial() {
     recording_->flush();
     if (const auto problem = recording_->failure()) failure = QString::fromStdString(*problem);
   }
-  tap_.reset();
   recorder_.reset();  // writes everything queued and waits for the recorder thread
   recording_ = nullptr;
   trial_.reset();

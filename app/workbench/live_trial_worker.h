@@ -78,7 +78,6 @@ class LiveTrialWorker : public QObject {
 
  private:
   class Feed;
-  class RecordingTap;
   void tick();
   void publish(bool force);
   void publishDeviceViews(LiveBatch& batch);
@@ -91,7 +90,6 @@ class LiveTrialWorker : public QObject {
   std::unique_ptr<SimulatedTrial> trial_;
   std::unique_ptr<Feed> feed_;
   std::unique_ptr<TrialObserver> recorder_;
-  std::unique_ptr<RecordingTap> tap_;    // the recorder as the trial sees it (real device video swapped in)
   TrialRecording* recording_ = nullptr;  // recorder_ as its concrete type
   ExperienceProjector projector_;
   QTimer* timer_ = nullptr;

@@ -155,7 +155,7 @@ TEST(SimulatedTrial, RealPerceptionRendersAndSendsBothCameras) {
 }
 
 namespace {
-/// A camera that delivers a new 160x120 image on every other frame.
+/// A camera that delivers a new 160x120 image on every other frame, the first on frame 1.
 struct EveryOtherFrameCamera : eiha::devices::FrameSource {
   int calls = 0;
   std::string name() const override { return "camera"; }
@@ -163,15 +163,17 @@ struct EveryOtherFrameCamera : eiha::devices::FrameSource {
   void sample(int64_t, const eiha::core::SensorLayout&, eiha::core::SensorimotorFrame&,
               std::vector<eiha::core::TrialEvent>&) override {}
   eiha::devices::DeviceState state() const override { return eiha::devices::DeviceState::Live; }
+  std::vector<std::string> replacesImageKinds() const override { return {"robot_camera"}; }
   void takeImages(std::vector<eiha::devices::SourceImage>& out) override {
-    if (calls++ % 2 == 0) out.push_back({"robot_camera", 0, cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0))});
+    if (calls++ % 2 == 1) out.push_back({"robot_camera", 0, cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0))});
   }
 };
 }  // namespace
 
 // A real camera's images go to the observers (the recorder's video) in place of the
-// rendered robot camera; the rendered scene camera stays. 3 s = 31 frames: the camera
-// delivers on frames 0, 2, ..., 30 = 16 images and no rendered robot-camera image is sent.
+// rendered robot camera from the first frame on, also before its first image; the
+// rendered scene camera stays. 3 s = 31 frames: the camera delivers on frames 1, 3, ...,
+// 29 = 15 images, and no rendered (320x240) robot-camera image is sent.
 TEST(SimulatedTrial, RealCameraImagesReplaceTheRenderedOnes) {
   SimulatedTrialConfig config = trialConfigFor("stm", 5, 3.0 / 60.0, eiha::devices::SimPerception::Real);
   config.extraSources.push_back(std::make_shared<EveryOtherFrameCamera>());
@@ -179,7 +181,7 @@ TEST(SimulatedTrial, RealCameraImagesReplaceTheRenderedOnes) {
   Collector c;
   trial.addObserver(&c);
   trial.runToEnd();
-  EXPECT_EQ(c.videosOf("robot_camera", cv::Size(160, 120)), 16);
+  EXPECT_EQ(c.videosOf("robot_camera", cv::Size(160, 120)), 15);
   EXPECT_EQ(c.videosOf("scene_camera", cv::Size(640, 480)), 31);
 }
 
