@@ -66,7 +66,7 @@ BENCHMARK(BM_PaperExperimentJobs)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Ite
 void BM_WorldSample(benchmark::State& state) {
   eiha::devices::SimSensorParameters sensors;
   sensors.perception = state.range(0) ? eiha::devices::SimPerception::Real : eiha::devices::SimPerception::Truth;
-  eiha::devices::SimulatedWorld world(eiha::devices::ActionLibrary::load(), {}, sensors, 1);
+  eiha::devices::SimulatedWorld world(eiha::devices::ActionLibrary::load(), eiha::devices::SimulatedPartnerConfig{}, sensors, 1);
   const auto layout = eiha::core::SensorLayout::paperDefault();
   eiha::core::SensorimotorFrame frame;
   frame.values.assign(layout.size(), 0.0);

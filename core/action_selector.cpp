@@ -36,6 +36,8 @@ std::vector<ActionId> ActionSelector::allowedAfter(std::optional<ActionId> previ
   std::vector<ActionId> allowed;
   if (parameters_.behaviourSets && previous == ActionId::HideFace) return {ActionId::Home, ActionId::NoOp};
   const bool drumming = previous == ActionId::StartDrum || previous == ActionId::DrumHit;
+  if (parameters_.behaviourSets && drumming && parameters_.behaviourSetRule == BehaviourSetRule::AsRun)
+    return {ActionId::Home, ActionId::NoOp, ActionId::DrumHit};
   for (ActionId a : ActionRepertoire::all()) {
     if (parameters_.behaviourSets && a == ActionId::DrumHit && !drumming) continue;
     allowed.push_back(a);

@@ -9,6 +9,12 @@
 
 namespace eiha::core {
 
+/// Which behaviour sets restrict the choice (ActionSelector).
+enum class BehaviourSetRule {
+  AsRun,          ///< the original's three sets as they ran (default)
+  OpenAfterDrum,  ///< after hide-face home / no-op; drum-hit allowed with everything else after start-drum
+};
+
 /// Parameters of the "gravitational" roulette wheel of the original IHA.
 struct SelectorParameters {
   double radius = 3.0;              ///< R: neighbours with distance <= R are candidates
@@ -16,6 +22,7 @@ struct SelectorParameters {
   double temperatureStep = 0.001;   ///< T decreases by this after every selection
   double minTemperature = 0.0;      ///< floor of T
   bool behaviourSets = true;        ///< restrict what may follow what (see ActionSelector)
+  BehaviourSetRule behaviourSetRule = BehaviourSetRule::AsRun;
   bool noOpTransparent = true;      ///< behaviour sets look through no-ops to the previous action
   int maxConsecutiveRest = 3;       ///< after this many homes in a row, a further home is replaced randomly
 
@@ -42,9 +49,12 @@ struct Selection {
 /// uniform); the random candidate, or no candidate at all, gives an action
 /// uniform among the allowed ones.
 ///
-/// Behaviour sets (allowed actions): after hide-face only home and no-op;
-/// drum-hit only after start-drum or drum-hit; otherwise every action but
-/// drum-hit. With noOpTransparent, "after" looks through no-ops.
+/// Behaviour sets (allowed actions), AsRun: SET0 = every action but drum-hit;
+/// after hide-face SET1 = {home, no-op}; after start-drum or drum-hit SET2 =
+/// {drum-hit, home, no-op}; after any other action SET0. OpenAfterDrum: after
+/// hide-face {home, no-op}; after start-drum or drum-hit every action;
+/// otherwise every action but drum-hit. With noOpTransparent, "after" looks
+/// through no-ops (a no-op keeps the set in force).
 /// Not thread safe; reproducible from its seed.
 class ActionSelector {
  public:

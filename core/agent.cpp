@@ -18,7 +18,7 @@ double flag(double v) { return std::isnan(v) ? 0.0 : (v >= 0.5 ? 1.0 : 0.0); }
 Agent::Agent(EngineParameters parameters, uint64_t seed)
     : parameters_(parameters),
       seed_(seed),
-      layout_(SensorLayout::paperDefault(parameters.layout.actionAndRewardVariables)),
+      layout_(SensorLayout::paperDefault(parameters.layout.actionAndRewardVariables, parameters.layout.bins)),
       quantizer_(layout_),
       stm_(parameters.stm),
       motivation_(parameters.motivation),

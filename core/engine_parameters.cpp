@@ -4,9 +4,26 @@
 
 namespace eiha::core {
 
-std::vector<std::string> EngineParameters::presetNames() { return {"stm", "truncated", "none"}; }
+std::vector<std::string> EngineParameters::presetNames() {
+  return {"stm", "truncated", "none", "original-stm", "original-truncated", "original-none"};
+}
+
+EngineParameters EngineParameters::asRun(std::string_view condition) {
+  EngineParameters p = *preset(condition);
+  p.layout.actionAndRewardVariables = true;  // action and reward were experience variables
+  p.layout.bins = 5;                         // the configured 8 never took effect (typo in the key)
+  p.motivation = MotivationParameters::original();
+  p.stm.resolution_hz = 20.0;  // configured 20 Hz on a 10 Hz input: 8 s window, 1 s / 5 s, divided by 80
+  return p;
+}
 
 std::optional<EngineParameters> EngineParameters::preset(std::string_view name) {
+  constexpr std::string_view kOriginal = "original-";
+  if (name.substr(0, kOriginal.size()) == kOriginal) {
+    const std::string_view condition = name.substr(kOriginal.size());
+    if (condition != "stm" && condition != "truncated" && condition != "none") return std::nullopt;
+    return asRun(condition);
+  }
   EngineParameters p;
   if (name == "stm") {
     p.stm.enabled = true;
@@ -39,6 +56,7 @@ std::vector<std::string> EngineParameters::validate() const {
   std::vector<std::string> problems;
   Checker c{problems};
   const auto& e = experience;
+  c.require(layout.bins >= 2 && layout.bins <= 16, "layout.bins", "must be 2..16", layout.bins);
   c.require(e.horizon >= 2 && e.horizon <= 255, "experience.horizon", "must be 2..255 frames", e.horizon);
   c.require(e.granularity >= 1, "experience.granularity", "must be at least 1 frame", e.granularity);
   c.require(e.actionGap >= 0, "experience.action_gap", "must be 0 or more experiences", e.actionGap);

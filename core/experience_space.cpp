@@ -150,10 +150,14 @@ ExperienceSpace::StepResult ExperienceSpace::addFrame(int64_t step, const std::v
   if (frames_.size() > static_cast<size_t>(parameters_.horizon)) frames_.pop_front();
   ++framesSeen_;
 
+  const bool creating =
+      framesSeen_ >= parameters_.horizon && (framesSeen_ - parameters_.horizon) % parameters_.granularity == 0;
+  const bool decaying = creating || parameters_.valueDecayClock == DecayClock::Frame;
+
   // 1-2: decay, then the MAX rule for young experiences.
   Experience* settling = nullptr;
   for (auto& [id, e] : alive_) {
-    e->value -= parameters_.valueDecay;
+    if (decaying) e->value -= parameters_.valueDecay;
     const int64_t age = step - e->createdStep;
     if (age >= 1 && age < parameters_.futureHorizon) {
       if (std::fabs(reward) > std::fabs(e->value)) e->value = reward;
@@ -166,8 +170,7 @@ ExperienceSpace::StepResult ExperienceSpace::addFrame(int64_t step, const std::v
   forgetDecayed(step, result);
 
   // 5: a new experience every G frames once h frames are there.
-  if (framesSeen_ >= parameters_.horizon && (framesSeen_ - parameters_.horizon) % parameters_.granularity == 0)
-    create(step, reward, executing, result);
+  if (creating) create(step, reward, executing, result);
   return result;
 }
 

@@ -19,13 +19,20 @@ enum class MergeCandidates {
   Any,      ///< also young experiences
 };
 
+/// When values decay.
+enum class DecayClock {
+  Experience,  ///< once per experience created (every G frames), as the original ran (default)
+  Frame,       ///< once per frame
+};
+
 /// Parameters of the experience metric space. Defaults: the paper / the original code.
 struct ExperienceParameters {
   int horizon = 20;             ///< h, frames per experience (2 s at 10 Hz)
   int granularity = 2;          ///< G, a new experience every G frames
   int actionGap = 2;            ///< executing action credited to the experience this many creations back
   int futureHorizon = 40;       ///< FH, frames over which the future value is taken (MAX rule)
-  double valueDecay = 0.001;    ///< subtracted from every value once per frame
+  double valueDecay = 0.001;    ///< subtracted from every value once per tick of valueDecayClock
+  DecayClock valueDecayClock = DecayClock::Experience;  ///< original: per experience created (0.005/s at 10 Hz, G = 2)
   bool mergeEnabled = true;
   double mergeThreshold = 0.20; ///< merge when distance < this (mean bits per variable)
   MergeCandidates mergeCandidates = MergeCandidates::Settled;
@@ -55,7 +62,8 @@ struct ExperienceChange {
 /// The growing, self-pruning metric space of experiences.
 ///
 /// Per frame (addFrame), in this order:
-///  1. every value decays by valueDecay;
+///  1. every value decays by valueDecay (on frames that create an experience,
+///     or on every frame with DecayClock::Frame);
 ///  2. each young experience (age 1..FH-1 frames) takes the frame's reward as
 ///     value when it is larger in magnitude (MAX rule, sign kept);
 ///  3. the experience reaching age FH settles: it is forgotten when its value is

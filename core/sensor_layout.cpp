@@ -56,23 +56,23 @@ const std::vector<JointLimit>& icubJointLimits() {
 
 SensorLayout::SensorLayout(std::vector<SensorVariable> variables) : variables_(std::move(variables)) {}
 
-SensorLayout SensorLayout::paperDefault(bool withActionAndReward) {
+SensorLayout SensorLayout::paperDefault(bool withActionAndReward, int bins) {
   std::vector<SensorVariable> v;
   v.reserve(109);
   for (int i = 0; i < kImageCells; ++i) {
     char name[16];
     std::snprintf(name, sizeof name, "image_%02d", i);
-    v.push_back({name, "image", 0.0, 255.0, 8});
+    v.push_back({name, "image", 0.0, 255.0, bins});
   }
-  for (const JointLimit& joint : icubJointLimits()) v.push_back({joint.name, groupOf(joint.name), joint.lo_deg, joint.hi_deg, 8});
-  v.push_back({"face_detected", "perception", 0.0, 1.0, 8});
-  v.push_back({"beat_detected", "perception", 0.0, 1.0, 8});
-  v.push_back({"attention", "perception", 0.0, 1.0, 8});
-  v.push_back({"drum_score", "engagement", -1.0, 1.0, 8});
-  v.push_back({"hide_score", "engagement", 0.0, 1.0, 8});
+  for (const JointLimit& joint : icubJointLimits()) v.push_back({joint.name, groupOf(joint.name), joint.lo_deg, joint.hi_deg, bins});
+  v.push_back({"face_detected", "perception", 0.0, 1.0, bins});
+  v.push_back({"beat_detected", "perception", 0.0, 1.0, bins});
+  v.push_back({"attention", "perception", 0.0, 1.0, bins});
+  v.push_back({"drum_score", "engagement", -1.0, 1.0, bins});
+  v.push_back({"hide_score", "engagement", 0.0, 1.0, bins});
   if (withActionAndReward) {
-    v.push_back({"action", "internal", 0.0, 10.0, 8});
-    v.push_back({"reward", "internal", -1.0, 3.0, 8});
+    v.push_back({"action", "internal", 0.0, 10.0, bins});
+    v.push_back({"reward", "internal", -1.0, 3.0, bins});
   }
   return SensorLayout(std::move(v));
 }

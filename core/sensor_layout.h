@@ -32,8 +32,9 @@ class SensorLayout {
   static constexpr int kImageCells = 64;  ///< 8x8 intensity image
   static constexpr int kJoints = 38;      ///< head 3, eyes 3, arms 2x7, hands 2x9
 
-  /// The paper's Table 1 layout (107 variables), optionally with action and reward.
-  static SensorLayout paperDefault(bool withActionAndReward = false);
+  /// The paper's Table 1 layout (107 variables), optionally with action and reward;
+  /// every variable has `bins` equal-width bins (the paper: 8; the original's runs: 5).
+  static SensorLayout paperDefault(bool withActionAndReward = false, int bins = 8);
 
   explicit SensorLayout(std::vector<SensorVariable> variables = {});
 

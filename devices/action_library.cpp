@@ -109,4 +109,10 @@ ActionLibrary ActionLibrary::load(const QString& path) {
   return fromJson(file.readAll(), path.toStdString());
 }
 
+ActionLibrary ActionLibrary::loadProfile(const std::string& profile) {
+  if (profile == "icub") return load(QStringLiteral(":/eiha/actions.json"));
+  if (profile == "fast") return load(QStringLiteral(":/eiha/actions_fast.json"));
+  throw std::runtime_error("unknown robot profile '" + profile + "' (known: icub, fast)");
+}
+
 }  // namespace eiha::devices

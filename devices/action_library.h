@@ -45,6 +45,10 @@ class ActionLibrary {
   static ActionLibrary fromJson(const QByteArray& json, const std::string& origin);
   /// Loads a file or Qt resource path (default: the compiled-in actions.json).
   static ActionLibrary load(const QString& path = QStringLiteral(":/eiha/actions.json"));
+  /// A robot timing profile: "icub" (actions.json: the original iCub's durations, the default)
+  /// or "fast" (actions_fast.json: about 2-3x quicker moves). Throws std::runtime_error for another name.
+  static ActionLibrary loadProfile(const std::string& profile);
+  static std::vector<std::string> profileNames() { return {"icub", "fast"}; }
 
   const ActionDefinition& definition(eiha::core::ActionId action) const {
     return actions_[static_cast<size_t>(eiha::core::ActionRepertoire::index(action))];

@@ -35,6 +35,7 @@ struct SimStage {
   static constexpr Vec3 kPartnerFaceCentre{0.0, 0.13, 1.02};
   static constexpr double kPartnerFaceWidth_m = 0.16;
   static constexpr double kTableHeight_m = -0.28;      ///< table top, relative to the shoulders
+  static constexpr Vec3 kRobotChest{0.0, -0.05, 0.02};  ///< the robot's chest, 0.21 m below its face
   static constexpr Vec3 kToyDrum{-0.12, -0.26, 0.25};  ///< the robot's toy drum (under its right hand)
   static constexpr Vec3 kEDrum{0.10, -0.26, 0.72};     ///< the partner's e-drum
   static constexpr Vec3 kAwayPoint{0.9, 0.10, 0.55};   ///< where a bored partner looks (to the side)

@@ -16,6 +16,8 @@ Vec3 SimSceneCamera::gazePoint(GazeTarget target) {
     case GazeTarget::RobotFace:
     case GazeTarget::Closed:
       return SimStage::kRobotHeadCentre;
+    case GazeTarget::RobotBody:
+      return SimStage::kRobotChest;
     case GazeTarget::RobotHand:
       return SimStage::kToyDrum + Vec3{0.0, 0.12, 0.0};
     case GazeTarget::ToyDrum:

@@ -23,10 +23,15 @@ double linearFalloff(double value_deg, double free_deg, double lost_deg) {
 constexpr double kRobotHitVelocity = 0.75;  // loudness of the robot's toy-drum hit, 0..1 (logged only)
 }  // namespace
 
-SimulatedWorld::SimulatedWorld(ActionLibrary actions, SimulatedPartnerParameters partner, SimSensorParameters sensors,
+std::unique_ptr<PartnerModel> makePartner(const SimulatedPartnerConfig& config, uint64_t seed) {
+  if (config.profile == PartnerProfile::Naive) return std::make_unique<SimulatedPartner>(config.naive, seed);
+  return std::make_unique<TeachingPartner>(config.teacher, seed);
+}
+
+SimulatedWorld::SimulatedWorld(ActionLibrary actions, const SimulatedPartnerConfig& partner, SimSensorParameters sensors,
                                uint64_t seed)
     : robot_(std::move(actions)),
-      partner_(partner, eiha::core::deriveSeed(seed, 1)),
+      partner_(makePartner(partner, eiha::core::deriveSeed(seed, 1))),
       sensors_(sensors),
       random_(eiha::core::deriveSeed(seed, 2)),
       noiseSeed_(eiha::core::deriveSeed(seed, 3)) {
@@ -48,7 +53,7 @@ std::vector<std::string> SimulatedWorld::variables() const {
 double SimulatedWorld::truthFaceProbability(double occlusion) const {
   const SimSensorParameters& s = sensors_;
   if (occlusion > s.occlusionLimit) return s.faceFalsePositive;
-  const PartnerState& p = partner_.state();
+  const PartnerState& p = partner_->state();
   const double pose = linearFalloff(p.headYaw_deg, s.faceYawFree_deg, s.faceYawLost_deg) *
                       linearFalloff(p.headPitch_deg, s.facePitchFree_deg, s.facePitchLost_deg);
   return std::max(s.faceFalsePositive, s.faceDetectFrontal * pose * (1.0 - occlusion));
@@ -57,7 +62,7 @@ double SimulatedWorld::truthFaceProbability(double occlusion) const {
 void SimulatedWorld::startAction(int64_t t_ms, eiha::core::ActionId action, std::vector<TrialEvent>& events) {
   robot_.execute(action);
   events.push_back({t_ms, "action_start", 0.0, actionDetail(action)});
-  partner_.robotActionStarted(t_ms, action);
+  partner_->robotActionStarted(t_ms, action);
 }
 
 void SimulatedWorld::sample(int64_t t_ms, const eiha::core::SensorLayout& layout, eiha::core::SensorimotorFrame& frame,
@@ -78,19 +83,19 @@ void SimulatedWorld::sample(int64_t t_ms, const eiha::core::SensorLayout& layout
     const int64_t end_ms =
         std::min(t_ms, from_ms + static_cast<int64_t>(std::llround(motion.finishedAfter_s * 1000.0)));
     produced.push_back({end_ms, "action_end", 0.0, actionDetail(*motion.finished)});
-    partner_.robotActionEnded(end_ms, *motion.finished);
+    partner_->robotActionEnded(end_ms, *motion.finished);
   }
 
   // 2. The partner acts.
   const size_t partnerFirst = produced.size();
-  partner_.advance(t_ms, produced);
+  partner_->advance(t_ms, produced);
   bool beat = false;
   for (size_t i = partnerFirst; i < produced.size(); ++i)
     if (produced[i].kind == "beat" && produced[i].t_ms > from_ms - (first_ ? 1 : 0) && produced[i].t_ms <= t_ms)
       beat = true;
 
   // 3. Perception.
-  const PartnerState& partner = partner_.state();
+  const PartnerState& partner = partner_->state();
   const std::vector<double>& joints = robot_.joints();
   const uint64_t noiseSeed = eiha::core::deriveSeed(noiseSeed_, static_cast<uint64_t>(t_ms));
   RobotCameraFrame view;

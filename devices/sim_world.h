@@ -15,6 +15,7 @@
 #include "devices/sim_scene_camera.h"
 #include "devices/simulated_icub.h"
 #include "devices/simulated_partner.h"
+#include "devices/teaching_partner.h"
 
 namespace eiha::devices {
 
@@ -47,6 +48,24 @@ struct SimSensorParameters {
   FaceDetectorConfig detector;  ///< Real perception
 };
 
+/// Which partner sits in the simulated room, with the parameters of each profile.
+struct SimulatedPartnerConfig {
+  PartnerProfile profile = PartnerProfile::Teacher;
+  TeacherParameters teacher;           ///< used by the teacher profile
+  SimulatedPartnerParameters naive;    ///< used by the naive profile
+
+  /// The naive profile with these parameters.
+  static SimulatedPartnerConfig naiveWith(SimulatedPartnerParameters parameters) {
+    SimulatedPartnerConfig c;
+    c.profile = PartnerProfile::Naive;
+    c.naive = parameters;
+    return c;
+  }
+};
+
+/// The partner model for a configuration, seeded.
+std::unique_ptr<PartnerModel> makePartner(const SimulatedPartnerConfig& config, uint64_t seed);
+
 /// The simulated room: the iCub, the human partner and their sensors, as one
 /// FrameSource ("simulation") that supplies every layout variable except the
 /// engagement scores. sample() advances the robot and the partner to t_ms
@@ -59,7 +78,7 @@ struct SimSensorParameters {
 /// thread only (the thread-safety note of FrameSource does not hold here).
 class SimulatedWorld : public FrameSource {
  public:
-  SimulatedWorld(ActionLibrary actions, SimulatedPartnerParameters partner, SimSensorParameters sensors, uint64_t seed);
+  SimulatedWorld(ActionLibrary actions, const SimulatedPartnerConfig& partner, SimSensorParameters sensors, uint64_t seed);
 
   std::string name() const override { return "simulation"; }
   std::vector<std::string> variables() const override;
@@ -76,7 +95,7 @@ class SimulatedWorld : public FrameSource {
   bool rendersImages() const { return sensors_.renderImages || sensors_.perception == SimPerception::Real; }
 
   const SimulatedICub& robot() const { return robot_; }
-  const SimulatedPartner& partner() const { return partner_; }
+  const PartnerModel& partner() const { return *partner_; }
   const SimSensorParameters& sensorParameters() const { return sensors_; }
   /// Latest full-resolution images (empty until rendered).
   const cv::Mat& robotCameraImage() const { return robotImage_; }
@@ -92,7 +111,7 @@ class SimulatedWorld : public FrameSource {
   double truthFaceProbability(double occlusion) const;
 
   SimulatedICub robot_;
-  SimulatedPartner partner_;
+  std::unique_ptr<PartnerModel> partner_;
   SimSensorParameters sensors_;
   eiha::core::Random random_;
   uint64_t noiseSeed_;

@@ -10,24 +10,6 @@ using eiha::core::ActionId;
 using eiha::core::Behaviour;
 using eiha::core::TrialEvent;
 
-const char* gazeTargetName(GazeTarget target) {
-  switch (target) {
-    case GazeTarget::RobotFace:
-      return "robot_face";
-    case GazeTarget::RobotHand:
-      return "robot_hand";
-    case GazeTarget::ToyDrum:
-      return "toy_drum";
-    case GazeTarget::EDrum:
-      return "e_drum";
-    case GazeTarget::Away:
-      return "away";
-    case GazeTarget::Closed:
-      return "closed";
-  }
-  return "robot_face";
-}
-
 namespace {
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
@@ -70,6 +52,9 @@ void SimulatedPartner::updateHead() {
     case GazeTarget::RobotFace:
     case GazeTarget::Closed:
       point = SimStage::kRobotHeadCentre;
+      break;
+    case GazeTarget::RobotBody:
+      point = SimStage::kRobotChest;
       break;
     case GazeTarget::RobotHand:
       point = SimStage::kToyDrum + Vec3{0.0, 0.12, 0.0};

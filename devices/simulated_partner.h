@@ -8,6 +8,7 @@
 #include "core/action_repertoire.h"
 #include "core/random.h"
 #include "core/trial_event.h"
+#include "devices/partner_model.h"
 #include "devices/sim_geometry.h"
 
 namespace eiha::devices {
@@ -47,25 +48,7 @@ struct SimulatedPartnerParameters {
   double switchAfter_s = 150.0;  ///< or after this long with one preference
 };
 
-/// Where the partner's gaze is directed.
-enum class GazeTarget { RobotFace, RobotHand, ToyDrum, EDrum, Away, Closed };
-/// "robot_face", "robot_hand", "toy_drum", "e_drum", "away", "closed" (eyes covered).
-const char* gazeTargetName(GazeTarget target);
-
-/// What a camera could see of the partner at one moment.
-struct PartnerState {
-  GazeTarget gaze = GazeTarget::RobotFace;
-  double headYaw_deg = 0.0;                   ///< + = toward the robot's left (stage +x)
-  double headPitch_deg = 0.0;                 ///< + = down
-  bool hiding = false;                        ///< hands over the face (peek-a-boo)
-  bool drumming = false;                      ///< in a drumming turn
-  double drumHandPhase = 0.0;                 ///< 1 right at a beat, decaying to 0 (for rendering the hand)
-  std::optional<eiha::core::Behaviour> turn;  ///< the partner's own turn in progress
-  eiha::core::Behaviour preferred = eiha::core::Behaviour::Peekaboo;
-  bool bored = false;
-};
-
-/// The trained human teacher of the paper's experiment. It sees only what a
+/// The "naive" partner profile: a friendly, untrained partner. It sees only what a
 /// person in the room sees: the robot's movements (which action starts and
 /// ends), never the EIHA condition or the robot's internal state.
 ///
@@ -78,20 +61,21 @@ struct PartnerState {
 /// when it looks away, or when busy with its own turn; looks away when bored;
 /// offers its preferred game after a lull and switches preference.
 /// Deterministic from its seed; not thread safe (the trial thread).
-class SimulatedPartner {
+class SimulatedPartner : public PartnerModel {
  public:
   SimulatedPartner(SimulatedPartnerParameters parameters, uint64_t seed);
 
   /// The robot visibly starts / finishes an action at t_ms.
-  void robotActionStarted(int64_t t_ms, eiha::core::ActionId action);
-  void robotActionEnded(int64_t t_ms, eiha::core::ActionId action);
+  void robotActionStarted(int64_t t_ms, eiha::core::ActionId action) override;
+  void robotActionEnded(int64_t t_ms, eiha::core::ActionId action) override;
   /// Runs the partner up to t_ms (non-decreasing), appending what it did:
   /// partner_hide_start/_end, partner_drum_start/_end (detail {"reason":"answer"|"offer"}),
   /// beat (value = velocity, detail {"source":"partner"}), gaze (on change, detail {"target":...}),
   /// partner_prefers (detail {"game":...}).
-  void advance(int64_t t_ms, std::vector<eiha::core::TrialEvent>& events);
+  void advance(int64_t t_ms, std::vector<eiha::core::TrialEvent>& events) override;
 
-  const PartnerState& state() const { return state_; }
+  const PartnerState& state() const override { return state_; }
+  PartnerProfile profile() const override { return PartnerProfile::Naive; }
   const SimulatedPartnerParameters& parameters() const { return parameters_; }
 
  private:

@@ -16,7 +16,8 @@ namespace {
 
 const char* kUsage =
     "Usage: eiha experiment [--conditions stm,truncated,none] [--trials N] [--minutes 10] [--seed S]\n"
-    "                       [--jobs J] [--perception truth|real] [--db FILE] [--csv FILE] [--samples 1000]";
+    "                       [--jobs J] [--perception truth|real] [--partner teacher|naive] [--robot icub|fast]\n"
+    "                       [--db FILE] [--csv FILE] [--samples 1000]";
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> parts;
@@ -44,6 +45,8 @@ int experimentCommand(const std::vector<std::string>& args) {
       .value("jobs", "trials run in parallel", "1")
       .value("perception", "truth or real (Haar detector on the rendered camera)", "truth")
       .value("samples", "permutation-test samples", "1000")
+      .value("partner", "simulated partner: teacher (the paper's trained teacher) or naive", "teacher")
+      .value("robot", "robot timing: icub (the original's durations) or fast", "icub")
       .value("db", "record every trial into this study database (SQLite)")
       .value("csv", "write one row per trial to this CSV file");
   if (!options.parse(args, kUsage)) return 0;
@@ -68,6 +71,8 @@ int experimentCommand(const std::vector<std::string>& args) {
   const int samples = options.getInt("samples");
   if (samples < 1) throw UsageError("--samples must be >= 1");
   config.dbPath = options.optional("db").value_or("");
+  config.partner.profile = partnerProfileOption(options);
+  config.robotProfile = robotProfileOption(options);
   config.progress = drawProgress;
   drawProgress(0, config.trials * static_cast<int>(config.conditions.size()));
 

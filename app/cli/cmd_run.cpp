@@ -18,7 +18,7 @@ namespace {
 const char* kUsage =
     "Usage: eiha run [--condition stm|truncated|none|FILE.json] [--minutes M] [--seed S]\n"
     "                [--perception truth|real] [--db FILE] [--events FILE.csv]\n"
-    "                [--real-time] [--keep-going]";
+    "                [--partner teacher|naive] [--robot icub|fast] [--real-time] [--keep-going]";
 
 // ---- Options: declared here, in one place. Real device sources add their flags
 // ---- to declareOptions() and build their FrameSource objects in extraSources().
@@ -28,6 +28,8 @@ void declareOptions(Options& options) {
       .value("seed", "seed of the trial (agent, partner and sensor noise derive from it)", "1")
       .value("perception", "truth: face/beat/gaze from the simulation; real: Haar detector on the rendered camera",
              "truth")
+      .value("partner", "simulated partner: teacher (the paper's trained teacher) or naive", "teacher")
+      .value("robot", "robot timing: icub (the original's durations) or fast", "icub")
       .value("db", "record the trial into this study database (SQLite)")
       .flag("real-time", "pace the trial with the wall clock (10 Hz) instead of running as fast as possible")
       .value("events", "write every trial event to this CSV file (t_ms,kind,value,detail)")
@@ -100,6 +102,8 @@ int runCommand(const std::vector<std::string>& args) {
 
   eiha::app::SimulatedTrialConfig config = eiha::app::trialConfigFor(
       options.get("condition"), static_cast<uint64_t>(seed), minutes, perceptionOf(options.get("perception")));
+  config.partner.profile = partnerProfileOption(options);
+  config.robotProfile = robotProfileOption(options);
   config.extraSources = extraSources(options);
   config.realTime = options.has("real-time") || !config.extraSources.empty();
   config.stopWhenBothLearned = !options.has("keep-going");

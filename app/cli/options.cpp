@@ -100,4 +100,16 @@ std::string Options::helpText(const std::string& usageLine) const {
   return out.str();
 }
 
+eiha::devices::PartnerProfile partnerProfileOption(const Options& options) {
+  const std::string name = options.get("partner");
+  if (auto profile = eiha::devices::parsePartnerProfile(name)) return *profile;
+  throw UsageError("--partner must be teacher or naive (got '" + name + "')");
+}
+
+std::string robotProfileOption(const Options& options) {
+  const std::string name = options.get("robot");
+  if (name != "icub" && name != "fast") throw UsageError("--robot must be icub or fast (got '" + name + "')");
+  return name;
+}
+
 }  // namespace eiha::cli

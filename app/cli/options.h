@@ -6,12 +6,20 @@
 #include <string>
 #include <vector>
 
+#include "devices/partner_model.h"
+
 namespace eiha::cli {
 
 /// Thrown for a bad command line; the message names the option and the value.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+class Options;
+/// The --partner value (teacher | naive); UsageError otherwise.
+eiha::devices::PartnerProfile partnerProfileOption(const Options& options);
+/// The --robot value (icub | fast); UsageError otherwise.
+std::string robotProfileOption(const Options& options);
 
 /// Minimal `--name value` / `--flag` parser shared by the subcommands.
 /// Declare the options, then parse(); unknown options are a UsageError.

@@ -66,6 +66,7 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
       SimulatedTrialConfig c = trialConfigFor(condition, eiha::core::deriveSeed(config.seed, static_cast<uint64_t>(i)),
                                               config.minutes, config.perception);
       c.partner = config.partner;
+      c.robotProfile = config.robotProfile;
       c.condition = condition;
       configs.push_back(std::move(c));
     }

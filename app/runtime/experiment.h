@@ -20,7 +20,8 @@ struct ExperimentConfig {
   int jobs = 1;       ///< worker threads
   eiha::devices::SimPerception perception = eiha::devices::SimPerception::Truth;
   std::string dbPath;                                 ///< record every trial into this study database ("" = none)
-  eiha::devices::SimulatedPartnerParameters partner;  ///< the same for every condition
+  eiha::devices::SimulatedPartnerConfig partner;  ///< the same for every condition (teacher by default)
+  std::string robotProfile = "icub";               ///< robot timing profile (SimulatedTrialConfig)
   /// Called after each trial with (done, total), from the worker thread that finished it, serialised.
   std::function<void(int done, int total)> progress;
 };

@@ -49,11 +49,19 @@ bool asBool(const QJsonValue& v, const QString& where) {
 const std::vector<Field>& fields() {
   static const std::vector<Field> all = {
       EIHA_BOOL("layout", "action_and_reward_variables", layout.actionAndRewardVariables),
+      EIHA_INT("layout", "bins", layout.bins),
       EIHA_INT("experience", "horizon", experience.horizon),
       EIHA_INT("experience", "granularity", experience.granularity),
       EIHA_INT("experience", "action_gap", experience.actionGap),
       EIHA_INT("experience", "future_horizon", experience.futureHorizon),
       EIHA_NUM("experience", "value_decay", experience.valueDecay),
+      Field{"experience", "value_decay_per",
+            [](const EngineParameters& p) { return QJsonValue(p.experience.valueDecayClock == eiha::core::DecayClock::Experience ? "experience" : "frame"); },
+            [](EngineParameters& p, const QJsonValue& v, const QString& w) {
+              if (v.toString() == QLatin1String("experience")) p.experience.valueDecayClock = eiha::core::DecayClock::Experience;
+              else if (v.toString() == QLatin1String("frame")) p.experience.valueDecayClock = eiha::core::DecayClock::Frame;
+              else throw std::runtime_error(("parameter " + w + " must be \"experience\" or \"frame\"").toStdString());
+            }},
       EIHA_BOOL("experience", "merge_enabled", experience.mergeEnabled),
       EIHA_NUM("experience", "merge_threshold", experience.mergeThreshold),
       Field{"experience", "merge_candidates",
@@ -82,6 +90,13 @@ const std::vector<Field>& fields() {
       EIHA_NUM("motivation", "hide_weight", motivation.hideWeight),
       EIHA_NUM("motivation", "drum_weight", motivation.drumWeight),
       EIHA_NUM("motivation", "face_weight", motivation.faceWeight),
+      Field{"motivation", "face_response",
+            [](const EngineParameters& p) { return QJsonValue(p.motivation.faceResponse == eiha::core::FaceResponse::Presence ? "presence" : "habituating"); },
+            [](EngineParameters& p, const QJsonValue& v, const QString& w) {
+              if (v.toString() == QLatin1String("presence")) p.motivation.faceResponse = eiha::core::FaceResponse::Presence;
+              else if (v.toString() == QLatin1String("habituating")) p.motivation.faceResponse = eiha::core::FaceResponse::Habituating;
+              else throw std::runtime_error(("parameter " + w + " must be \"presence\" or \"habituating\"").toStdString());
+            }},
       EIHA_NUM("motivation", "attention_smoothing", motivation.attentionSmoothing),
       EIHA_BOOL("motivation", "clip", motivation.clip),
       EIHA_NUM("motivation", "clip_min", motivation.clipMin),
@@ -91,6 +106,13 @@ const std::vector<Field>& fields() {
       EIHA_NUM("selector", "temperature_step", selector.temperatureStep),
       EIHA_NUM("selector", "min_temperature", selector.minTemperature),
       EIHA_BOOL("selector", "behaviour_sets", selector.behaviourSets),
+      Field{"selector", "behaviour_set_rule",
+            [](const EngineParameters& p) { return QJsonValue(p.selector.behaviourSetRule == eiha::core::BehaviourSetRule::AsRun ? "as_run" : "open_after_drum"); },
+            [](EngineParameters& p, const QJsonValue& v, const QString& w) {
+              if (v.toString() == QLatin1String("as_run")) p.selector.behaviourSetRule = eiha::core::BehaviourSetRule::AsRun;
+              else if (v.toString() == QLatin1String("open_after_drum")) p.selector.behaviourSetRule = eiha::core::BehaviourSetRule::OpenAfterDrum;
+              else throw std::runtime_error(("parameter " + w + " must be \"as_run\" or \"open_after_drum\"").toStdString());
+            }},
       EIHA_BOOL("selector", "no_op_transparent", selector.noOpTransparent),
       EIHA_INT("selector", "max_consecutive_rest", selector.maxConsecutiveRest),
       EIHA_NUM("", "frame_rate_hz", frameRate_hz),

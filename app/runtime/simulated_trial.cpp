@@ -23,7 +23,7 @@ SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(
     throw std::invalid_argument("simulated trial: the simulation runs at 10 Hz (frame_rate_hz is " +
                                 std::to_string(config_.parameters.frameRate_hz) + ")");
   agent_ = std::make_unique<eiha::core::Agent>(config_.parameters, eiha::core::deriveSeed(config_.seed, 0));
-  world_ = std::make_unique<eiha::devices::SimulatedWorld>(eiha::devices::ActionLibrary::load(), config_.partner,
+  world_ = std::make_unique<eiha::devices::SimulatedWorld>(eiha::devices::ActionLibrary::loadProfile(config_.robotProfile), config_.partner,
                                                            config_.sensors, eiha::core::deriveSeed(config_.seed, 1));
   frame_values_.values.assign(agent_->layout().size(), eiha::core::SensorimotorFrame::missing());
   for (const auto& source : config_.extraSources)
@@ -37,7 +37,8 @@ SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(
   QJsonObject sources;
   QJsonObject simulation;
   simulation["perception"] = config_.sensors.perception == eiha::devices::SimPerception::Real ? "real" : "truth";
-  simulation["partner"] = "simulated trained partner (docs/simulation.md)";
+  simulation["partner"] = eiha::devices::partnerProfileName(config_.partner.profile);
+  simulation["robot_profile"] = QString::fromStdString(config_.robotProfile);
   simulation["time_limit_s"] = config_.timeLimit_s;
   sources["simulation"] = simulation;
   QJsonArray extra;

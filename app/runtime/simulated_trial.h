@@ -28,7 +28,9 @@ struct SimulatedTrialConfig {
   uint64_t seed = 1;           ///< the one seed of the trial (agent, partner, sensor noise derive from it)
   double timeLimit_s = 600.0;  ///< the paper's 10 minutes
   bool stopWhenBothLearned = true;
-  eiha::devices::SimulatedPartnerParameters partner;
+  eiha::devices::SimulatedPartnerConfig partner;  ///< teacher by default (docs/simulation.md)
+  /// Robot timing profile: "icub" (resources/actions.json, the original's durations) or "fast".
+  std::string robotProfile = "icub";
   eiha::devices::SimSensorParameters sensors;
   eiha::core::TurnCriterion criterion;
   /// Real sources (camera, eye tracker, drum): sampled after the simulation each

@@ -96,7 +96,7 @@ TEST(SimulatedWorld, TruthFaceDetectionRateAndFrameContents) {
   partner.glanceRate_hz = 1e-9;
   partner.boredAfter_s = 1e9;
   partner.offerAfter_s = 1e9;
-  SimulatedWorld world(ActionLibrary::load(), partner, SimSensorParameters{}, 3);
+  SimulatedWorld world(ActionLibrary::load(), SimulatedPartnerConfig::naiveWith(partner), SimSensorParameters{}, 3);
   const auto layout = eiha::core::SensorLayout::paperDefault();
   eiha::core::SensorimotorFrame frame;
   frame.values.assign(layout.size(), eiha::core::SensorimotorFrame::missing());
