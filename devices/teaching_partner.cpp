@@ -79,8 +79,9 @@ void TeachingPartner::robotActionStarted(int64_t t_ms, ActionId action) {
     game = Behaviour::Drumming;
     tracker_ = Tracker::DrumStarted;
   } else if (action == ActionId::DrumHit && (before == Tracker::DrumStarted || before == Tracker::DrumHitting)) {
-    game = Behaviour::Drumming;
+    hits_ = before == Tracker::DrumStarted ? 1 : hits_ + 1;
     tracker_ = Tracker::DrumHitting;
+    if (hits_ <= parameters_.hitsPerTurn) game = Behaviour::Drumming;
   } else if (action == ActionId::Home && before == Tracker::Hidden) {
     game = closing = Behaviour::Peekaboo;
   } else if ((action == ActionId::Home || action == ActionId::RightArmDown) && before == Tracker::DrumHitting) {
@@ -90,7 +91,8 @@ void TeachingPartner::robotActionStarted(int64_t t_ms, ActionId action) {
   // The run of answered turns (rule 5) ends with anything the coder would count as a break.
   const bool strayHome = action == ActionId::Home && before == Tracker::Idle;
   const bool newTurn = action == ActionId::HideFace || action == ActionId::StartDrum;
-  if ((!game && !strayHome) || (newTurn && runGame_ != game)) breakRun();
+  const bool longTurn = action == ActionId::DrumHit && tracker_ == Tracker::DrumHitting;  // still the same turn
+  if ((!game && !strayHome && !longTurn) || (newTurn && runGame_ != game)) breakRun();
 
   if (closing) {
     const bool answer = open(*closing) && !state_.turn && !pending_ && random_.chance(parameters_.answerProbability);
@@ -104,8 +106,10 @@ void TeachingPartner::robotActionStarted(int64_t t_ms, ActionId action) {
     }
   }
 
-  // Rule 1: eye contact for the moves of an open game, withheld for everything else.
-  wanted_ = game && open(*game) ? GazeTarget::RobotFace : GazeTarget::RobotBody;
+  // Rule 1: eye contact for the characteristic action and the hand-over of an open game,
+  // withheld for everything else, the preparation of a drumming turn included.
+  const bool preparation = action == ActionId::StartDrum;
+  wanted_ = game && open(*game) && !preparation ? GazeTarget::RobotFace : GazeTarget::RobotBody;
   gazeDue_s_ = t + parameters_.gazeReaction_s;
 }
 

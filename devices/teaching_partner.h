@@ -27,6 +27,7 @@ struct TeacherParameters {
   // Shaping with eye contact.
   double gazeReaction_s = 0.3;  ///< eye contact is given or withdrawn this long after the robot's action starts
   double pauseTolerance_s = 2.0;  ///< a robot that pauses (no-ops) longer than this loses eye contact until it moves
+  int hitsPerTurn = 3;  ///< drum-hits of one turn that earn eye contact; later hits of the same turn do not
   double glanceRate_hz = 0.1;   ///< brief glances at the robot's body during play (Poisson)
   double glanceMin_s = 0.2, glanceMax_s = 0.6;
   double headFollow = 0.7;  ///< fraction of a gaze shift made by the head
@@ -39,16 +40,18 @@ struct TeacherParameters {
 /// turns. It sees only the robot's movements (which action starts and ends).
 ///
 /// Rules (each justified in docs/simulation.md):
-///  1. Eye contact for the games only: while the robot makes a move of an open
-///     game (hide-face, the home that reveals; start-drum, drum-hit, the home or
-///     right-arm-down that closes a drumming turn; no-ops inside these), the
-///     teacher looks at the robot's face. For every other move (arm up, down,
-///     wave, a home that closes nothing, an unfinished drumming turn) she
+///  1. Eye contact rewards the games only: while the robot makes the
+///     characteristic action or the hand-over of an open game (hide-face, the
+///     home that reveals; drum-hit, the home or right-arm-down that closes a
+///     drumming turn; no-ops inside these), the teacher looks at the robot's
+///     face. For every other move (start-drum, which only prepares a turn; arm
+///     up, down, wave, a home that closes nothing, an unfinished turn) she
 ///     withholds eye contact by looking at the robot's body, staying face to
 ///     face (her face remains in the robot's view). A repeated non-game move
 ///     is treated the same each time; the teacher does not leave or look away.
 ///     A pause (no-ops) longer than pauseTolerance_s loses eye contact too:
-///     she rewards the game's moves, not a robot frozen in a pose.
+///     she rewards the game's moves, not a robot frozen in a pose; so does a
+///     drum-hit beyond hitsPerTurn in one turn: she waits for the hand-over.
 ///  2. Peek-a-boo answer: when the robot's hands come down (the home after
 ///     hide-face), she hides her face after a reaction delay, then reappears
 ///     looking at the robot ("boo").
@@ -106,6 +109,7 @@ class TeachingPartner : public PartnerModel {
   std::vector<eiha::core::TrialEvent> queued_;  // produced by robot observations, flushed by advance
 
   Tracker tracker_ = Tracker::Idle;
+  int hits_ = 0;  // drum-hits of the robot's current drumming turn
   std::optional<Pending> pending_;
   // Own turn in progress.
   double hideEnd_s_ = 0.0;

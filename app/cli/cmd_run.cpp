@@ -97,8 +97,7 @@ int runCommand(const std::vector<std::string>& args) {
   if (!options.parse(args, kUsage)) return 0;
   const double minutes = options.getDouble("minutes");
   if (!(minutes > 0)) throw UsageError("--minutes must be > 0 (got " + options.get("minutes") + ")");
-  const long long seed = std::stoll(options.get("seed"));
-  if (seed < 0) throw UsageError("--seed must be >= 0 (got " + options.get("seed") + ")");
+  const uint64_t seed = parseSeed(options.get("seed"));
 
   eiha::app::SimulatedTrialConfig config = eiha::app::trialConfigFor(
       options.get("condition"), static_cast<uint64_t>(seed), minutes, perceptionOf(options.get("perception")));

@@ -1,5 +1,6 @@
 #include "app/cli/options.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <iostream>
@@ -104,6 +105,15 @@ eiha::devices::PartnerProfile partnerProfileOption(const Options& options) {
   const std::string name = options.get("partner");
   if (auto profile = eiha::devices::parsePartnerProfile(name)) return *profile;
   throw UsageError("--partner must be teacher or naive (got '" + name + "')");
+}
+
+uint64_t parseSeed(const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  errno = 0;
+  const unsigned long long value = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE) throw UsageError("--seed must be a whole number 0..18446744073709551615 (got '" + text + "')");
+  return static_cast<uint64_t>(value);
 }
 
 std::string robotProfileOption(const Options& options) {

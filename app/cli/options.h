@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -18,6 +19,9 @@ struct UsageError : std::runtime_error {
 class Options;
 /// The --partner value (teacher | naive); UsageError otherwise.
 eiha::devices::PartnerProfile partnerProfileOption(const Options& options);
+/// A seed 0..2^64-1 in decimal (trial seeds printed by `eiha experiment --csv` are full 64-bit);
+/// UsageError naming the text otherwise.
+uint64_t parseSeed(const std::string& text);
 /// The --robot value (icub | fast); UsageError otherwise.
 std::string robotProfileOption(const Options& options);
 
