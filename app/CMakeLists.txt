@@ -8,11 +8,12 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 
 eiha_add_library(eiha_runtime DIRS ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
 target_include_directories(eiha_runtime PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(eiha_runtime PUBLIC eiha_core eiha_devices eiha_sessions eiha_resources Qt6::Core)
+target_link_libraries(eiha_runtime PUBLIC eiha_core eiha_devices eiha_sessions eiha_resources Qt6::Core
+  PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::Widgets Qt6::PrintSupport)  # sweep.cpp: the sweep plot (PNG)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
 add_executable(eiha ${cli_sources})
-target_link_libraries(eiha PRIVATE eiha_runtime)
+target_link_libraries(eiha PRIVATE eiha_runtime Qt6::Widgets)  # cmd_sweep.cpp: QApplication for --png
 eiha_set_warnings(eiha)
 
 # The GUI's windows and trial wiring are a library (eiha_workbench) so that the

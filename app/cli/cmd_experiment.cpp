@@ -8,6 +8,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/options.h"
+#include "app/runtime/diagnostics.h"
 #include "app/runtime/experiment.h"
 #include "app/runtime/outcome.h"
 
@@ -17,7 +18,7 @@ namespace {
 const char* kUsage =
     "Usage: eiha experiment [--conditions stm,truncated,none] [--trials N] [--minutes 10] [--seed S]\n"
     "                       [--jobs J] [--perception truth|real] [--partner teacher|naive] [--robot icub|fast]\n"
-    "                       [--db FILE] [--csv FILE] [--samples 1000]";
+    "                       [--db FILE] [--csv FILE] [--samples 1000] [--diagnostics DIR]";
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> parts;
@@ -48,7 +49,10 @@ int experimentCommand(const std::vector<std::string>& args) {
       .value("partner", "simulated partner: teacher (the paper's trained teacher) or naive", "teacher")
       .value("robot", "robot timing: icub (the original's durations) or fast", "icub")
       .value("db", "record every trial into this study database (SQLite)")
-      .value("csv", "write one row per trial to this CSV file");
+      .value("csv", "write one row per trial to this CSV file")
+      .value("diagnostics",
+             "write the log measurements (diagnostics_trials.csv, diagnostics_conditions.csv, "
+             "diagnostics.txt) into this directory");
   if (!options.parse(args, kUsage)) return 0;
 
   eiha::app::ExperimentConfig config;
@@ -73,6 +77,8 @@ int experimentCommand(const std::vector<std::string>& args) {
   config.dbPath = options.optional("db").value_or("");
   config.partner.profile = partnerProfileOption(options);
   config.robotProfile = robotProfileOption(options);
+  const std::optional<std::string> diagnosticsDir = options.optional("diagnostics");
+  config.diagnostics = diagnosticsDir.has_value();
   config.progress = drawProgress;
   drawProgress(0, config.trials * static_cast<int>(config.conditions.size()));
 
@@ -84,6 +90,7 @@ int experimentCommand(const std::vector<std::string>& args) {
     file << eiha::app::experimentCsv(results);
     if (!file) throw std::runtime_error("cannot write " + *csv);
   }
+  if (diagnosticsDir) eiha::app::writeDiagnosticsFiles(results, *diagnosticsDir);
   std::cerr << "wall time " << results.wall_s << " s\n";
   return 0;
 }

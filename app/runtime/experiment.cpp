@@ -47,6 +47,7 @@ TrialResult runTrial(const SimulatedTrialConfig& config, const std::string& dbPa
   result.steps = trial.agent().steps();
   result.experiences = trial.agent().experiences().size();
   result.duration_s = static_cast<double>(end.endedAt_ms) / 1000.0;
+  result.parametersJson = trial.info().parametersJson;
   if (auto* recording = dynamic_cast<TrialRecording*>(recorder.get())) {
     result.trialId = recording->trialId();
     if (!recording->flush() || recording->failure())
@@ -79,8 +80,15 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
   auto worker = [&] {
     for (size_t i = next++; i < configs.size(); i = next++) {
       try {
-        TrialResult r = runTrial(configs[i], config.dbPath);
+        DiagnosticsObserver diagnostics;
+        std::vector<TrialObserver*> observers;
+        if (config.diagnostics) observers.push_back(&diagnostics);
+        TrialResult r = runTrial(configs[i], config.dbPath, observers);
         r.trial = static_cast<int>(i % static_cast<size_t>(config.trials));
+        if (config.diagnostics && diagnostics.result()) {
+          r.diagnostics = diagnostics.result();
+          r.diagnostics->trial = r.trial;
+        }
         results.trials[i] = std::move(r);
       } catch (...) {
         std::lock_guard lock(progressMutex);

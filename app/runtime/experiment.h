@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/runtime/diagnostics.h"
 #include "app/runtime/simulated_trial.h"
 #include "core/analysis/turn_analysis.h"
 
@@ -22,6 +23,8 @@ struct ExperimentConfig {
   std::string dbPath;                                 ///< record every trial into this study database ("" = none)
   eiha::devices::SimulatedPartnerConfig partner;  ///< the same for every condition (teacher by default)
   std::string robotProfile = "icub";               ///< robot timing profile (SimulatedTrialConfig)
+  /// Attach a DiagnosticsObserver to every trial (TrialResult::diagnostics).
+  bool diagnostics = false;
   /// Called after each trial with (done, total), from the worker thread that finished it, serialised.
   std::function<void(int done, int total)> progress;
 };
@@ -38,6 +41,9 @@ struct TrialResult {
   size_t experiences = 0;          ///< experiences alive at the end
   double duration_s = 0.0;         ///< trial length on the session clock
   std::optional<int64_t> trialId;  ///< row in the study database when recorded
+  std::string parametersJson;      ///< every engine parameter of the trial, JSON object text (TrialInfo)
+  /// Log measurements, when ExperimentConfig::diagnostics.
+  std::optional<TrialDiagnostics> diagnostics;
 };
 
 /// All trials, condition-major in the order of ExperimentConfig::conditions.

@@ -1,0 +1,260 @@
+#include "app/runtime/sweep.h"
+
+#include <qcustomplot.h>
+
+#include <QApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/runtime/parameters_json.h"
+
+namespace eiha::app {
+
+using eiha::core::Behaviour;
+using eiha::core::EngineParameters;
+
+namespace {
+
+/// The value text as JSON: a literal (number, true/false, "string", null) or, when
+/// it is none, the text itself as a string (so `frame` works for enum keys).
+QJsonValue parseValue(const std::string& text) {
+  QJsonParseError error{};
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString("[" + text + "]"), &error);
+  if (error.error == QJsonParseError::NoError && doc.isArray() && doc.array().size() == 1) return doc.array().at(0);
+  return QJsonValue(QString::fromStdString(text));
+}
+
+std::string knownKeys(const QJsonObject& json) {
+  std::string list;
+  for (auto it = json.begin(); it != json.end(); ++it) {
+    if (it.value().isObject()) {
+      const QJsonObject group = it.value().toObject();
+      for (auto g = group.begin(); g != group.end(); ++g)
+        list += (list.empty() ? "" : ", ") + (it.key() + QLatin1Char('.') + g.key()).toStdString();
+    } else {
+      list += (list.empty() ? "" : ", ") + it.key().toStdString();
+    }
+  }
+  return list;
+}
+
+std::string fmt(const char* format, double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+std::string pad(const std::string& s, size_t width) {
+  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
+}
+
+std::optional<double> meanOf(const std::vector<double>& v) {
+  if (v.empty()) return std::nullopt;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+/// Sample standard deviation (n - 1); nullopt below two values.
+std::optional<double> sdOf(const std::vector<double>& v) {
+  if (v.size() < 2) return std::nullopt;
+  const double m = *meanOf(v);
+  double ss = 0.0;
+  for (double x : v) ss += (x - m) * (x - m);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+double percentOf(int k, int n) { return n ? 100.0 * k / n : 0.0; }
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
+EngineParameters withParameter(const EngineParameters& base, const std::string& key, const std::string& valueText) {
+  QJsonObject json = parametersToJson(base);
+  const QString dotted = QString::fromStdString(key);
+  const qsizetype dot = dotted.indexOf(QLatin1Char('.'));
+  const QString group = dot >= 0 ? dotted.left(dot) : QString();
+  const QString name = dot >= 0 ? dotted.mid(dot + 1) : dotted;
+  const bool known = group.isEmpty() ? json.contains(name) && !json.value(name).isObject()
+                                     : json.value(group).isObject() && json.value(group).toObject().contains(name);
+  if (key.empty() || !known)
+    throw std::runtime_error("unknown parameter '" + key + "' (known: " + knownKeys(json) + ")");
+  if (valueText.empty()) throw std::runtime_error("empty value for parameter " + key);
+
+  const QJsonValue value = parseValue(valueText);
+  if (group.isEmpty()) {
+    json.insert(name, value);
+  } else {
+    QJsonObject object = json.value(group).toObject();
+    object.insert(name, value);
+    json.insert(group, object);
+  }
+  EngineParameters p;
+  try {
+    p = parametersFromJson(json, base);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("bad value '" + valueText + "' for " + key + ": " + e.what());
+  }
+  if (const auto problems = p.validate(); !problems.empty()) {
+    std::string all;
+    for (const auto& problem : problems) all += (all.empty() ? "" : "; ") + problem;
+    throw std::runtime_error("bad value '" + valueText + "' for " + key + ": " + all);
+  }
+  return p;
+}
+
+SweepResults runSweep(const SweepConfig& config) {
+  if (config.values.empty()) throw std::runtime_error("sweep of " + config.parameter + ": no values");
+  const EngineParameters base = loadPreset(QString::fromStdString(config.base));
+  std::vector<EngineParameters> parameters;
+  for (const std::string& value : config.values) parameters.push_back(withParameter(base, config.parameter, value));
+
+  QTemporaryDir dir;
+  if (!dir.isValid())
+    throw std::runtime_error("cannot create a temporary directory for the sweep: " + dir.errorString().toStdString());
+  ExperimentConfig experiment;
+  experiment.conditions.clear();
+  for (size_t k = 0; k < parameters.size(); ++k) {
+    const QString path = dir.filePath(QStringLiteral("value-%1.json").arg(k));
+    saveParameters(parameters[k], path);
+    experiment.conditions.push_back(path.toStdString());
+  }
+  experiment.trials = config.trials;
+  experiment.minutes = config.minutes;
+  experiment.seed = config.seed;
+  experiment.jobs = config.jobs;
+  experiment.partner = config.partner;
+  experiment.robotProfile = config.robotProfile;
+  experiment.progress = config.progress;
+
+  SweepResults results;
+  results.config = config;
+  results.experiment = runExperiment(experiment);
+  for (size_t k = 0; k < config.values.size(); ++k) {
+    SweepPoint point;
+    point.value = config.values[k];
+    const QJsonValue v = parseValue(point.value);
+    if (v.isDouble()) point.number = v.toDouble();
+    if (v.isBool()) point.number = v.toBool() ? 1.0 : 0.0;
+    for (const TrialResult& t : results.experiment.trials) {
+      if (t.condition != experiment.conditions[k]) continue;
+      ++point.trials;
+      for (Behaviour b : {Behaviour::Peekaboo, Behaviour::Drumming}) {
+        const auto& o = t.outcomes[static_cast<size_t>(b)];
+        if (!o.learned) continue;
+        ++point.learned[static_cast<size_t>(b)];
+        point.learningTimes_s[static_cast<size_t>(b)].push_back(o.learningTime_s.value_or(0.0));
+      }
+    }
+    results.points.push_back(std::move(point));
+  }
+  return results;
+}
+
+std::string formatSweepTable(const SweepResults& results) {
+  const SweepConfig& c = results.config;
+  size_t valueWidth = 8;
+  for (const SweepPoint& p : results.points) valueWidth = std::max(valueWidth, p.value.size() + 2);
+  std::ostringstream out;
+  out << "Sweep of " << c.parameter << " (base " << c.base << "): " << c.trials << " trials per value, "
+      << fmt("%g", c.minutes) << " min, seed " << c.seed << "\n";
+  out << pad("value", valueWidth) << pad("peekaboo", 10) << pad("%", 6) << pad("drumming", 10) << pad("%", 6)
+      << pad("peekaboo time (s) mean (SD)", 30) << "drumming time (s) mean (SD)\n";
+  auto time = [](const std::vector<double>& v) {
+    const auto m = meanOf(v);
+    if (!m) return std::string("-");
+    const auto sd = sdOf(v);
+    return fmt("%.1f", *m) + " (" + (sd ? fmt("%.1f", *sd) : std::string("-")) + ")";
+  };
+  for (const SweepPoint& p : results.points) {
+    const std::string n = std::to_string(p.trials);
+    out << pad(p.value, valueWidth) << pad(std::to_string(p.learned[0]) + "/" + n, 10)
+        << pad(fmt("%.0f%%", percentOf(p.learned[0], p.trials)), 6) << pad(std::to_string(p.learned[1]) + "/" + n, 10)
+        << pad(fmt("%.0f%%", percentOf(p.learned[1], p.trials)), 6) << pad(time(p.learningTimes_s[0]), 30)
+        << time(p.learningTimes_s[1]) << "\n";
+  }
+  return out.str();
+}
+
+std::string sweepCsv(const SweepResults& results) {
+  std::ostringstream out;
+  out << "parameter,value,trials";
+  for (const char* g : {"peekaboo", "drumming"})
+    out << "," << g << "_learned," << g << "_percent," << g << "_mean_learning_time_s," << g << "_sd_learning_time_s";
+  out << "\n";
+  for (const SweepPoint& p : results.points) {
+    out << csvField(results.config.parameter) << "," << csvField(p.value) << "," << p.trials;
+    for (size_t g = 0; g < p.learned.size(); ++g) {
+      const auto m = meanOf(p.learningTimes_s[g]);
+      const auto sd = sdOf(p.learningTimes_s[g]);
+      out << "," << p.learned[g] << "," << fmt("%.1f", percentOf(p.learned[g], p.trials)) << ","
+          << (m ? fmt("%.3f", *m) : "") << "," << (sd ? fmt("%.3f", *sd) : "");
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+void saveSweepPlot(const SweepResults& results, const QString& path, int width_px, int height_px) {
+  if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
+    throw std::runtime_error("plotting " + path.toStdString() + " needs a QApplication");
+  bool numeric = !results.points.empty();
+  for (const SweepPoint& p : results.points) numeric = numeric && p.number.has_value();
+
+  QCustomPlot plot;
+  QVector<double> x, peekaboo, drumming;
+  for (size_t k = 0; k < results.points.size(); ++k) {
+    const SweepPoint& p = results.points[k];
+    x << (numeric ? *p.number : static_cast<double>(k));
+    peekaboo << percentOf(p.learned[0], p.trials);
+    drumming << percentOf(p.learned[1], p.trials);
+  }
+  auto addGraph = [&](const QString& name, const QVector<double>& y, const QColor& colour) {
+    QCPGraph* graph = plot.addGraph();
+    graph->setName(name);
+    graph->setPen(QPen(colour, 2.0));
+    graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour, 8));
+    graph->setData(x, y, !numeric);
+  };
+  // The palette's game colours (widgets/action_palette.cpp): drum-hit orange, hide-face red.
+  addGraph(QStringLiteral("drumming"), drumming, QColor(0xff, 0x7f, 0x0e));
+  addGraph(QStringLiteral("peek-a-boo"), peekaboo, QColor(0xd6, 0x27, 0x28));
+
+  if (!numeric) {
+    auto ticker = QSharedPointer<QCPAxisTickerText>::create();
+    for (size_t k = 0; k < results.points.size(); ++k)
+      ticker->addTick(static_cast<double>(k), QString::fromStdString(results.points[k].value));
+    plot.xAxis->setTicker(ticker);
+  }
+  double lo = x.isEmpty() ? 0.0 : *std::min_element(x.begin(), x.end());
+  double hi = x.isEmpty() ? 1.0 : *std::max_element(x.begin(), x.end());
+  const double margin = hi > lo ? 0.05 * (hi - lo) : 0.5;
+  plot.xAxis->setRange(lo - margin, hi + margin);
+  plot.yAxis->setRange(-5, 105);
+  plot.xAxis->setLabel(QString::fromStdString(results.config.parameter));
+  plot.yAxis->setLabel(QStringLiteral("trials learned (%)"));
+  plot.legend->setVisible(true);
+  plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  plot.plotLayout()->insertRow(0);
+  const SweepConfig& c = results.config;
+  plot.plotLayout()->addElement(
+      0, 0,
+      new QCPTextElement(&plot, QStringLiteral("%1 (base %2, %3 trials per value, %4 min)")
+                                    .arg(QString::fromStdString(c.parameter), QString::fromStdString(c.base))
+                                    .arg(c.trials)
+                                    .arg(c.minutes)));
+  if (!plot.savePng(path, width_px, height_px)) throw std::runtime_error("cannot write PNG " + path.toStdString());
+}
+
+}  // namespace eiha::app
