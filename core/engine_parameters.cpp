@@ -14,6 +14,8 @@ EngineParameters EngineParameters::asRun(std::string_view condition) {
   p.layout.bins = 5;                         // the configured 8 never took effect (typo in the key)
   p.motivation = MotivationParameters::original();
   p.stm.resolution_hz = 20.0;  // configured 20 Hz on a 10 Hz input: 8 s window, 1 s / 5 s, divided by 80
+  p.experience.mergeValue = MergeValue::Max;  // a merge kept the larger value
+  p.experience.forgetBeforeMerge = true;
   return p;
 }
 

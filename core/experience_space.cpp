@@ -70,7 +70,8 @@ ExperienceChange ExperienceSpace::forgotten(const Experience& e, int64_t step) {
 }
 
 void ExperienceSpace::settle(Experience& e, int64_t step, StepResult& result) {
-  if (parameters_.forgetEnabled && e.value < parameters_.forgetThreshold) {
+  const bool poor = parameters_.forgetEnabled && e.value < parameters_.forgetThreshold;
+  if (poor && (parameters_.forgetBeforeMerge || !parameters_.mergeEnabled)) {
     remove(e.id, forgotten(e, step), result);
     return;
   }
@@ -79,13 +80,17 @@ void ExperienceSpace::settle(Experience& e, int64_t step, StepResult& result) {
   auto hits = search_->nearest(e, 1, parameters_.mergeThreshold, [&](const Experience& other) {
     return settledOnly ? isSettled(other, step) : true;
   });
-  if (hits.empty()) return;
+  if (hits.empty()) {
+    if (poor) remove(e.id, forgotten(e, step), result);
+    return;
+  }
   // The older experience absorbs the newer one.
   Experience& other = *alive_.at(hits.front().experience->id);
   Experience& keeper = other.id < e.id ? other : e;
   Experience& absorbed = other.id < e.id ? e : other;
   for (int a = 0; a < kActionCount; ++a) keeper.actionCounts[a] += absorbed.actionCounts[a];
-  keeper.value = std::max(keeper.value, absorbed.value);
+  keeper.value = parameters_.mergeValue == MergeValue::Max ? std::max(keeper.value, absorbed.value)
+                                                          : 0.5 * (keeper.value + absorbed.value);
   ExperienceChange change{ExperienceChange::Kind::Merged, absorbed.id, keeper.id, step};
   change.value = absorbed.value;
   change.actionCounts = absorbed.actionCounts;

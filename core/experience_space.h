@@ -19,6 +19,12 @@ enum class MergeCandidates {
   Any,      ///< also young experiences
 };
 
+/// The value of an experience that absorbs another (merging).
+enum class MergeValue {
+  Max,   ///< the larger of the two, as the original ran: a merge never lowers a value
+  Mean,  ///< the mean of the two: a recalled experience is revised toward its new outcome, downward too (the paper)
+};
+
 /// When values decay.
 enum class DecayClock {
   Experience,  ///< once per experience created (every G frames), as the original ran (default)
@@ -36,6 +42,10 @@ struct ExperienceParameters {
   bool mergeEnabled = true;
   double mergeThreshold = 0.20; ///< merge when distance < this (mean bits per variable)
   MergeCandidates mergeCandidates = MergeCandidates::Settled;
+  MergeValue mergeValue = MergeValue::Mean;  ///< the paper: values of recalled experiences are "revised downward"
+  /// A settling experience below forgetThreshold is forgotten before it can merge (as run);
+  /// false = it merges first, so a poor new outcome revises the old experience (the paper).
+  bool forgetBeforeMerge = false;
   bool forgetEnabled = true;
   double forgetThreshold = 0.4; ///< settled experiences with value below this are deleted
   int maxNeighbours = 6;        ///< neighbour list length seen by the action selector
@@ -66,10 +76,11 @@ struct ExperienceChange {
 ///     or on every frame with DecayClock::Frame);
 ///  2. each young experience (age 1..FH-1 frames) takes the frame's reward as
 ///     value when it is larger in magnitude (MAX rule, sign kept);
-///  3. the experience reaching age FH settles: it is forgotten when its value is
-///     below forgetThreshold, otherwise the nearest other candidate closer than
-///     mergeThreshold is merged with it (the older one absorbs the newer: action
-///     counts add, value = max of both);
+///  3. the experience reaching age FH settles: the nearest other candidate closer
+///     than mergeThreshold is merged with it (the older one absorbs the newer:
+///     action counts add, value = mean of both, or max with MergeValue::Max);
+///     otherwise it is forgotten when its value is below forgetThreshold
+///     (forgetBeforeMerge: forgotten first, then merged);
 ///  4. settled experiences whose value decayed below forgetThreshold are forgotten;
 ///  5. every G frames (once h frames exist) a new experience is made of the last
 ///     h frames, value = this frame's reward; the executing action is credited

@@ -74,6 +74,16 @@ const std::vector<Field>& fields() {
               else if (v.toString() == QLatin1String("any")) p.experience.mergeCandidates = eiha::core::MergeCandidates::Any;
               else throw std::runtime_error(("parameter " + w + " must be \"settled\" or \"any\"").toStdString());
             }},
+      Field{"experience", "merge_value",
+            [](const EngineParameters& p) {
+              return QJsonValue(p.experience.mergeValue == eiha::core::MergeValue::Max ? "max" : "mean");
+            },
+            [](EngineParameters& p, const QJsonValue& v, const QString& w) {
+              if (v.toString() == QLatin1String("max")) p.experience.mergeValue = eiha::core::MergeValue::Max;
+              else if (v.toString() == QLatin1String("mean")) p.experience.mergeValue = eiha::core::MergeValue::Mean;
+              else throw std::runtime_error(("parameter " + w + " must be \"max\" or \"mean\"").toStdString());
+            }},
+      EIHA_BOOL("experience", "forget_before_merge", experience.forgetBeforeMerge),
       EIHA_BOOL("experience", "forget_enabled", experience.forgetEnabled),
       EIHA_NUM("experience", "forget_threshold", experience.forgetThreshold),
       EIHA_INT("experience", "max_neighbours", experience.maxNeighbours),
