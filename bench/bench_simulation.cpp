@@ -62,6 +62,24 @@ void BM_PaperExperimentJobs(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperExperimentJobs)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
+/// The evaluation-sized experiment (docs/experiment.md): 3 conditions x 30 trials x 10 min,
+/// teacher, iCub timing, with 1 and 2 jobs (target: < 60 s with 2 jobs on 2 cores).
+void BM_EvaluationExperimentJobs(benchmark::State& state) {
+  for (auto _ : state) {
+    ExperimentConfig config;
+    config.trials = 30;
+    config.minutes = 10.0;
+    config.seed = 20261217;
+    config.jobs = static_cast<int>(state.range(0));
+    const ExperimentResults r = runExperiment(config);
+    state.counters["wall_s"] = r.wall_s;
+    int64_t frames = 0;
+    for (const auto& t : r.trials) frames += t.steps;
+    state.counters["simulated_s"] = static_cast<double>(frames) / 10.0;
+  }
+}
+BENCHMARK(BM_EvaluationExperimentJobs)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
 /// One frame of the world alone (robot, partner, rendering, perception), truth vs real.
 void BM_WorldSample(benchmark::State& state) {
   eiha::devices::SimSensorParameters sensors;

@@ -245,7 +245,7 @@ void saveSweepPlot(const SweepResults& results, const QString& path, int width_p
   plot.xAxis->setLabel(QString::fromStdString(results.config.parameter));
   plot.yAxis->setLabel(QStringLiteral("trials learned (%)"));
   plot.legend->setVisible(true);
-  plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignVCenter | Qt::AlignRight);  // rates sit near 0 and 100 %
   plot.plotLayout()->insertRow(0);
   const SweepConfig& c = results.config;
   plot.plotLayout()->addElement(
