@@ -46,12 +46,14 @@ void BM_TruthTrial10Minutes(benchmark::State& state) {
 }
 BENCHMARK(BM_TruthTrial10Minutes)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-void BM_PaperExperimentJobs(benchmark::State& state) {
+/// Runs the default experiment (stm, truncated, none; teacher; iCub timing) with
+/// `state.range(0)` jobs and reports its wall time and simulated seconds.
+void runExperimentBenchmark(benchmark::State& state, int trials, uint64_t seed) {
   for (auto _ : state) {
     ExperimentConfig config;
-    config.trials = 5;
+    config.trials = trials;
     config.minutes = 10.0;
-    config.seed = 1;
+    config.seed = seed;
     config.jobs = static_cast<int>(state.range(0));
     const ExperimentResults r = runExperiment(config);
     state.counters["wall_s"] = r.wall_s;
@@ -60,24 +62,14 @@ void BM_PaperExperimentJobs(benchmark::State& state) {
     state.counters["simulated_s"] = static_cast<double>(frames) / 10.0;
   }
 }
+
+/// The paper-sized experiment: 3 conditions x 5 trials x 10 min.
+void BM_PaperExperimentJobs(benchmark::State& state) { runExperimentBenchmark(state, 5, 1); }
 BENCHMARK(BM_PaperExperimentJobs)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 /// The evaluation-sized experiment (docs/experiment.md): 3 conditions x 30 trials x 10 min,
-/// teacher, iCub timing, with 1 and 2 jobs (target: < 60 s with 2 jobs on 2 cores).
-void BM_EvaluationExperimentJobs(benchmark::State& state) {
-  for (auto _ : state) {
-    ExperimentConfig config;
-    config.trials = 30;
-    config.minutes = 10.0;
-    config.seed = 20261217;
-    config.jobs = static_cast<int>(state.range(0));
-    const ExperimentResults r = runExperiment(config);
-    state.counters["wall_s"] = r.wall_s;
-    int64_t frames = 0;
-    for (const auto& t : r.trials) frames += t.steps;
-    state.counters["simulated_s"] = static_cast<double>(frames) / 10.0;
-  }
-}
+/// with 1 and 2 jobs (target: < 60 s with 2 jobs on 2 cores).
+void BM_EvaluationExperimentJobs(benchmark::State& state) { runExperimentBenchmark(state, 30, 20261217); }
 BENCHMARK(BM_EvaluationExperimentJobs)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 /// One frame of the world alone (robot, partner, rendering, perception), truth vs real.

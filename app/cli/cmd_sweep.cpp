@@ -4,12 +4,12 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/cli/command.h"
 #include "app/cli/options.h"
+#include "app/cli/run_options.h"
 #include "app/runtime/sweep.h"
 
 namespace eiha::cli {
@@ -19,14 +19,6 @@ const char* kUsage =
     "Usage: eiha sweep --parameter KEY --values V1,V2,... [--base stm|truncated|none|FILE.json] [--trials 30]\n"
     "                  [--minutes 10] [--seed S] [--jobs J] [--partner teacher|naive] [--robot icub|fast]\n"
     "                  [--csv FILE] [--png FILE]";
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');)
-    if (!part.empty()) parts.push_back(part);
-  return parts;
-}
 
 /// A QApplication for the plot (QCustomPlot is a widget). Without a display the
 /// offscreen platform is used, so no environment setting is needed.
@@ -45,36 +37,28 @@ int sweepCommand(const std::vector<std::string>& args) {
   Options options;
   options.value("parameter", "dotted engine parameter, e.g. stm.mem_length_s (keys as in the preset JSON files)")
       .value("values", "comma-separated values, each one condition (numbers, true/false or words)")
-      .value("base", "preset or JSON file the parameter is changed in", "stm")
-      .value("trials", "trials per value", "30")
-      .value("minutes", "time limit per trial in minutes", "10")
-      .value("seed", "master seed (trial i of every value gets the same derived seed)", "1")
-      .value("jobs", "trials run in parallel", "1")
-      .value("partner", "simulated partner: teacher (the paper's trained teacher) or naive", "teacher")
-      .value("robot", "robot timing: icub (the original's durations) or fast", "icub")
-      .value("csv", "write the table as CSV (one row per value) to this file")
+      .value("base", "preset or JSON file the parameter is changed in", "stm");
+  const RunOptionSet shared{false, false, "30"};
+  declareRunOptions(options, shared);
+  options.value("csv", "write the table as CSV (one row per value) to this file")
       .value("png", "plot success % of both games against the value into this PNG file");
   if (!options.parse(args, kUsage)) return 0;
 
   eiha::app::SweepConfig config;
   config.parameter = options.get("parameter");
-  config.values = split(options.get("values"));
+  config.values = splitList(options.get("values"));
   if (config.values.empty()) throw UsageError("--values is empty");
   config.base = options.get("base");
-  config.trials = options.getInt("trials");
-  if (config.trials < 1) throw UsageError("--trials must be >= 1 (got " + options.get("trials") + ")");
-  config.minutes = options.getDouble("minutes");
-  if (!(config.minutes > 0)) throw UsageError("--minutes must be > 0 (got " + options.get("minutes") + ")");
-  config.seed = parseSeed(options.get("seed"));
-  config.jobs = options.getInt("jobs");
-  if (config.jobs < 1) throw UsageError("--jobs must be >= 1 (got " + options.get("jobs") + ")");
-  config.partner.profile = partnerProfileOption(options);
-  config.robotProfile = robotProfileOption(options);
+  const eiha::app::ExperimentConfig run = experimentConfigFrom(options, shared);
+  config.trials = run.trials;
+  config.minutes = run.minutes;
+  config.seed = run.seed;
+  config.jobs = run.jobs;
+  config.partner = run.partner;
+  config.robotProfile = run.robotProfile;
   const std::optional<std::string> png = options.optional("png");
   const std::unique_ptr<QApplication> application = png ? plotApplication() : nullptr;
-  config.progress = [](int done, int total) {
-    std::cerr << "\r" << done << "/" << total << " trials" << (done == total ? "\n" : "") << std::flush;
-  };
+  config.progress = printTrialProgress;
 
   const eiha::app::SweepResults results = eiha::app::runSweep(config);
   std::cout << eiha::app::formatSweepTable(results);

@@ -13,6 +13,7 @@
 
 #include "app/runtime/experiment.h"
 #include "app/runtime/parameters_json.h"
+#include "app/runtime/text_format.h"
 #include "core/analysis/interaction_log.h"
 
 namespace eiha::app {
@@ -97,15 +98,8 @@ std::optional<size_t> binOf(int64_t t_ms) {
 
 int gameIndex(Behaviour b) { return static_cast<int>(b); }
 
-std::string fmt(const char* format, double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
-std::string pad(const std::string& s, size_t width) {
-  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
-}
+using text::fmt;
+using text::pad;
 
 std::string actionName(int index) { return std::string(ActionRepertoire::name(ActionRepertoire::fromIndex(index))); }
 std::string columnName(int index) {

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/runtime/text_format.h"
 #include "core/analysis/statistics.h"
 
 namespace eiha::app {
@@ -12,15 +13,8 @@ using eiha::core::Behaviour;
 
 namespace {
 
-std::string format(const char* fmt, double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, fmt, v);
-  return buffer;
-}
-
-std::string pad(const std::string& s, size_t width) {
-  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
-}
+using text::pad;
+const auto& format = text::fmt;
 
 std::string behaviourName(Behaviour b) { return std::string(eiha::core::ActionRepertoire::behaviourName(b)); }
 

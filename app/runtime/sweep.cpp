@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "app/runtime/parameters_json.h"
+#include "app/runtime/text_format.h"
 
 namespace eiha::app {
 
@@ -43,15 +44,8 @@ std::string knownKeys(const QJsonObject& json) {
   return list;
 }
 
-std::string fmt(const char* format, double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
-std::string pad(const std::string& s, size_t width) {
-  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
-}
+using text::fmt;
+using text::pad;
 
 std::optional<double> meanOf(const std::vector<double>& v) {
   if (v.empty()) return std::nullopt;

@@ -1,0 +1,58 @@
+#include "app/cli/run_options.h"
+
+#include <iostream>
+#include <sstream>
+
+namespace eiha::cli {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty()) parts.push_back(part);
+  return parts;
+}
+
+void declareRunOptions(Options& options, const RunOptionSet& set) {
+  if (set.conditions)
+    options.value("conditions", "comma-separated presets or JSON files (the first is the reference for the tests)",
+                  "stm,truncated,none");
+  options.value("trials", "trials per condition", set.trialsDefault)
+      .value("minutes", "time limit per trial in minutes", "10")
+      .value("seed", "master seed (trial i of every condition gets the same derived seed)", "1")
+      .value("jobs", "trials run in parallel", "1");
+  if (set.perception) options.value("perception", "truth or real (Haar detector on the rendered camera)", "truth");
+  options.value("partner", "simulated partner: teacher (the paper's trained teacher) or naive", "teacher")
+      .value("robot", "robot timing: icub (the original's durations) or fast", "icub");
+}
+
+eiha::app::ExperimentConfig experimentConfigFrom(const Options& options, const RunOptionSet& set) {
+  eiha::app::ExperimentConfig config;
+  if (set.conditions) {
+    config.conditions = splitList(options.get("conditions"));
+    if (config.conditions.empty()) throw UsageError("--conditions is empty");
+  }
+  config.trials = options.getInt("trials");
+  if (config.trials < 1) throw UsageError("--trials must be >= 1 (got " + options.get("trials") + ")");
+  config.minutes = options.getDouble("minutes");
+  if (!(config.minutes > 0)) throw UsageError("--minutes must be > 0 (got " + options.get("minutes") + ")");
+  config.seed = parseSeed(options.get("seed"));
+  config.jobs = options.getInt("jobs");
+  if (config.jobs < 1) throw UsageError("--jobs must be >= 1 (got " + options.get("jobs") + ")");
+  if (set.perception) {
+    const std::string perception = options.get("perception");
+    if (perception == "real")
+      config.perception = eiha::devices::SimPerception::Real;
+    else if (perception != "truth")
+      throw UsageError("--perception must be truth or real (got '" + perception + "')");
+  }
+  config.partner.profile = partnerProfileOption(options);
+  config.robotProfile = robotProfileOption(options);
+  return config;
+}
+
+void printTrialProgress(int done, int total) {
+  std::cerr << "\r" << done << "/" << total << " trials" << (done == total ? "\n" : "") << std::flush;
+}
+
+}  // namespace eiha::cli
