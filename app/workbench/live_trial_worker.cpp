@@ -109,6 +109,8 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
     config.condition = request.info.condition;
     config.parameters = request.parameters;
     config.seed = request.info.seed;
+    config.partner.profile = request.partner;
+    config.robotProfile = request.robotProfile;
     config.timeLimit_s = timeLimitMinutes * 60.0;
     config.study = request.info.study;
     config.participant = request.info.participant;

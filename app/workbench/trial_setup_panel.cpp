@@ -139,9 +139,44 @@ TrialSetupPanel::TrialSetupPanel(QWidget* parent) : QWidget(parent) {
   participant_->setToolTip(tr("Pseudonym only: never a real name"));
   condition_ = new QComboBox(this);
   condition_->setObjectName(QStringLiteral("conditionCombo"));
-  condition_->addItem(tr("STM (4 s memory)"), QStringLiteral("stm"));
-  condition_->addItem(tr("truncated STM (1 s)"), QStringLiteral("truncated"));
-  condition_->addItem(tr("no STM"), QStringLiteral("none"));
+  {
+    const std::map<std::string, std::pair<QString, QString>> labels{
+        {"stm", {tr("STM (4 s memory)"), tr("The paper's STM condition")}},
+        {"truncated", {tr("truncated STM (1 s)"), tr("The paper's truncated STM condition")}},
+        {"none", {tr("no STM"), tr("The paper's condition without short-term memory")}},
+        {"original-stm", {tr("STM (original)"),
+                          tr("Everything as the original implementation ran: 5 bins, action and reward as "
+                             "variables, its reward (habituating face), STM at resolution 20")}},
+        {"original-truncated", {tr("truncated STM (original)"),
+                                tr("The truncated condition with everything as the original implementation ran")}},
+        {"original-none", {tr("no STM (original)"),
+                           tr("No short-term memory, everything else as the original implementation ran")}},
+    };
+    for (const std::string& name : eiha::core::EngineParameters::presetNames()) {
+      const auto label = labels.find(name);
+      const QString preset = QString::fromStdString(name);
+      condition_->addItem(label == labels.end() ? preset : label->second.first, preset);
+      if (label != labels.end()) condition_->setItemData(condition_->count() - 1, label->second.second, Qt::ToolTipRole);
+    }
+  }
+  partner_ = new QComboBox(this);
+  partner_->setObjectName(QStringLiteral("partnerCombo"));
+  partner_->addItem(tr("Teacher (trained)"),
+                    QString::fromLatin1(eiha::devices::partnerProfileName(eiha::devices::PartnerProfile::Teacher)));
+  partner_->addItem(tr("Naive"),
+                    QString::fromLatin1(eiha::devices::partnerProfileName(eiha::devices::PartnerProfile::Naive)));
+  partner_->setToolTip(tr("The simulated human partner: the paper's trained teacher, who shapes the robot's "
+                          "turns, or a naive, untrained partner who mostly watches the robot's face"));
+  const int partnerIndex = partner_->findData(WorkbenchSettings::value(WorkbenchSettings::Partner).toString());
+  partner_->setCurrentIndex(partnerIndex < 0 ? 0 : partnerIndex);
+  robotTiming_ = new QComboBox(this);
+  robotTiming_->setObjectName(QStringLiteral("robotTimingCombo"));
+  robotTiming_->addItem(tr("iCub"), QStringLiteral("icub"));
+  robotTiming_->addItem(tr("Fast"), QStringLiteral("fast"));
+  robotTiming_->setToolTip(tr("How long the simulated robot's actions take: iCub = the original robot's "
+                              "durations (several seconds per action), Fast = about 2-3x quicker moves"));
+  const int timingIndex = robotTiming_->findData(WorkbenchSettings::value(WorkbenchSettings::RobotProfile).toString());
+  robotTiming_->setCurrentIndex(timingIndex < 0 ? 0 : timingIndex);
   seed_ = new QLineEdit(WorkbenchSettings::value(WorkbenchSettings::Seed).toString(), this);
   seed_->setObjectName(QStringLiteral("seedEdit"));
   QString database = WorkbenchSettings::value(WorkbenchSettings::DatabasePath).toString();
@@ -170,6 +205,8 @@ TrialSetupPanel::TrialSetupPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Study"), study_);
   form->addRow(tr("Participant"), participant_);
   form->addRow(tr("Condition"), condition_);
+  form->addRow(tr("Partner"), partner_);
+  form->addRow(tr("Robot timing"), robotTiming_);
   form->addRow(tr("Seed"), seed_);
   for (const auto& [label, row] : {std::pair{tr("Robot camera"), &robotCamera_},
                                    std::pair{tr("Eye tracker"), &eyeTracker_}, std::pair{tr("Drum"), &drum_}}) {
@@ -378,6 +415,10 @@ std::optional<TrialRequest> TrialSetupPanel::request() {
   QJsonObject sources{{QStringLiteral("robot_camera"), request.robotCameraSource},
                       {QStringLiteral("eye_tracker"), request.eyeTrackerSource},
                       {QStringLiteral("drum"), request.drumSource}};
+  request.partner = partner();
+  request.robotProfile = robotProfile().toStdString();
+  sources[QStringLiteral("partner")] = QString::fromLatin1(eiha::devices::partnerProfileName(request.partner));
+  sources[QStringLiteral("robot_profile")] = robotProfile();
   request.info.sourcesJson = QJsonDocument(sources).toJson(QJsonDocument::Compact).toStdString();
   request.databasePath = database_->text().trimmed();
   return request;
@@ -412,6 +453,24 @@ void TrialSetupPanel::setCondition(const QString& name) {
 }
 
 QString TrialSetupPanel::condition() const { return condition_->currentData().toString(); }
+
+void TrialSetupPanel::setPartner(eiha::devices::PartnerProfile profile) {
+  const int index = partner_->findData(QString::fromLatin1(eiha::devices::partnerProfileName(profile)));
+  if (index >= 0) partner_->setCurrentIndex(index);
+}
+
+eiha::devices::PartnerProfile TrialSetupPanel::partner() const {
+  return eiha::devices::parsePartnerProfile(partner_->currentData().toString().toStdString())
+      .value_or(eiha::devices::PartnerProfile::Teacher);
+}
+
+void TrialSetupPanel::setRobotProfile(const QString& profile) {
+  const int index = robotTiming_->findData(profile);
+  if (index >= 0) robotTiming_->setCurrentIndex(index);
+}
+
+QString TrialSetupPanel::robotProfile() const { return robotTiming_->currentData().toString(); }
+
 void TrialSetupPanel::setDatabasePath(const QString& path) { database_->setText(path); }
 QString TrialSetupPanel::databasePath() const { return database_->text().trimmed(); }
 void TrialSetupPanel::setSeed(uint64_t seed) { seed_->setText(QString::number(seed)); }
@@ -420,6 +479,8 @@ void TrialSetupPanel::saveSettings() const {
   WorkbenchSettings::setValue(WorkbenchSettings::Study, study_->text());
   WorkbenchSettings::setValue(WorkbenchSettings::Participant, participant_->text());
   WorkbenchSettings::setValue(WorkbenchSettings::Condition, condition());
+  WorkbenchSettings::setValue(WorkbenchSettings::Partner, partner_->currentData().toString());
+  WorkbenchSettings::setValue(WorkbenchSettings::RobotProfile, robotProfile());
   WorkbenchSettings::setValue(WorkbenchSettings::Seed, seed_->text());
   WorkbenchSettings::setValue(WorkbenchSettings::DatabasePath, database_->text());
   const auto kindText = [](const SourceRow& row) {
@@ -439,7 +500,8 @@ void TrialSetupPanel::saveSettings() const {
 }
 
 void TrialSetupPanel::setLocked(bool locked) {
-  for (QWidget* w : std::initializer_list<QWidget*>{study_, participant_, condition_, seed_, database_, parameters_})
+  for (QWidget* w : std::initializer_list<QWidget*>{study_, participant_, condition_, partner_, robotTiming_, seed_,
+                                                   database_, parameters_})
     w->setEnabled(!locked);
   for (SourceRow* row : {&robotCamera_, &eyeTracker_, &drum_}) {
     row->kind->setEnabled(!locked);

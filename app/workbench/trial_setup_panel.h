@@ -11,6 +11,7 @@
 #include "app/runtime/device_sources.h"
 #include "app/runtime/trial_observer.h"
 #include "core/engine_parameters.h"
+#include "devices/partner_model.h"
 
 class QComboBox;
 class QFormLayout;
@@ -27,6 +28,10 @@ struct TrialRequest {
   eiha::core::EngineParameters parameters;  ///< validated
   QString databasePath;                     ///< study database the trial is recorded to
   QString robotCameraSource, eyeTrackerSource, drumSource;  ///< "simulated" or the real source's address
+  /// The simulated partner (SimulatedTrialConfig::partner.profile).
+  eiha::devices::PartnerProfile partner = eiha::devices::PartnerProfile::Teacher;
+  /// The robot's timing profile, "icub" or "fast" (SimulatedTrialConfig::robotProfile).
+  std::string robotProfile = "icub";
   /// The real devices to build (DeviceSources); absent ones stay simulated.
   DeviceSourceSpec devices;
   bool usesRealSources() const { return devices.any(); }
@@ -46,8 +51,10 @@ QString checkEyeTrackerAddress(const QString& address);
 QString checkDrumAddress(const QString& address);
 
 /// Trial setup: study, participant pseudonym, condition preset (STM,
-/// truncated STM, no STM) with every engine parameter visible and editable,
-/// sources per device, seed and database. Values are checked as they are
+/// truncated STM, no STM, and the three as the original ran) with every
+/// engine parameter visible and editable, the simulated partner (trained
+/// teacher or naive), the robot's timing (iCub or fast), sources per
+/// device, seed and database. Values are checked as they are
 /// typed: a wrong value is named and explained (EngineParameters::validate()
 /// and the JSON reader's messages) before a trial can start. Last choices
 /// are saved to and restored from the settings. GUI thread only.
@@ -64,9 +71,16 @@ class TrialSetupPanel : public QWidget {
   /// Sets one parameter's text by its dotted name ("stm.mem_length_s", "frame_rate_hz"); false if unknown.
   bool setParameterText(const QString& dottedName, const QString& text);
   QString parameterText(const QString& dottedName) const;
-  /// Selects a condition preset by name (stm, truncated, none); loads its parameters.
+  /// Selects a condition preset by name (EngineParameters::presetNames(): stm, truncated,
+  /// none, original-stm, ...); loads its parameters.
   void setCondition(const QString& name);
   QString condition() const;
+  /// The simulated partner of the next trial.
+  void setPartner(eiha::devices::PartnerProfile profile);
+  eiha::devices::PartnerProfile partner() const;
+  /// The robot timing profile of the next trial: "icub" or "fast" (ActionLibrary::profileNames()).
+  void setRobotProfile(const QString& profile);
+  QString robotProfile() const;
   void setDatabasePath(const QString& path);
   QString databasePath() const;
   void setSeed(uint64_t seed);
@@ -96,6 +110,8 @@ class TrialSetupPanel : public QWidget {
   QLineEdit* study_;
   QLineEdit* participant_;
   QComboBox* condition_;
+  QComboBox* partner_;
+  QComboBox* robotTiming_;
   QLineEdit* seed_;
   QLineEdit* database_;
   /// One device's row: simulated / real, and the real source's address.

@@ -12,6 +12,8 @@ const SettingKey WorkbenchSettings::Mode{"window/mode", QStringLiteral("run")};
 const SettingKey WorkbenchSettings::Study{"trial/study", QStringLiteral("pilot")};
 const SettingKey WorkbenchSettings::Participant{"trial/participant", QStringLiteral("P01")};
 const SettingKey WorkbenchSettings::Condition{"trial/condition", QStringLiteral("stm")};
+const SettingKey WorkbenchSettings::Partner{"trial/partner", QStringLiteral("teacher")};
+const SettingKey WorkbenchSettings::RobotProfile{"trial/robot_profile", QStringLiteral("icub")};
 const SettingKey WorkbenchSettings::ParametersJson{"trial/parameters_json", QString()};
 const SettingKey WorkbenchSettings::Seed{"trial/seed", QStringLiteral("1")};
 const SettingKey WorkbenchSettings::RobotCameraSource{"sources/robot_camera", QStringLiteral("simulated")};

@@ -28,7 +28,9 @@ class WorkbenchSettings {
   // Trial setup (last choices)
   static const SettingKey Study;
   static const SettingKey Participant;
-  static const SettingKey Condition;           ///< stm, truncated, none
+  static const SettingKey Condition;           ///< a preset name: stm, truncated, none, original-stm, ...
+  static const SettingKey Partner;             ///< simulated partner: "teacher" or "naive"
+  static const SettingKey RobotProfile;        ///< robot timing: "icub" or "fast"
   static const SettingKey ParametersJson;      ///< edited parameters, JSON text ("" = the condition's preset)
   static const SettingKey Seed;                ///< decimal text of a uint64
   static const SettingKey RobotCameraSource;   ///< "simulated" or "real"

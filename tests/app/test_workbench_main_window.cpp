@@ -196,6 +196,77 @@ TEST_F(WorkbenchWindow, SetupNamesABadParameterAndBlocksTheStart) {
   EXPECT_EQ(setup->request()->info.condition, "truncated");
 }
 
+// The partner and robot timing chosen in the setup reach the trial: the recorded trial's
+// sources name them (SimulatedTrial writes simulation.partner and simulation.robot_profile).
+// Both choices are locked while the trial runs, like the rest of the setup.
+TEST_F(WorkbenchWindow, PartnerAndRobotTimingChoicesReachTheTrial) {
+  MainWindow window;
+  window.show();
+  auto* run = window.runPage();
+  auto* setup = run->setup();
+  auto* controls = run->controls();
+  setup->setDatabasePath(databasePath_);
+  setup->setSeed(3);
+
+  // The choices as a researcher sees them; defaults: the trained teacher, iCub timing.
+  auto* partner = setup->findChild<QComboBox*>(QStringLiteral("partnerCombo"));
+  auto* timing = setup->findChild<QComboBox*>(QStringLiteral("robotTimingCombo"));
+  ASSERT_NE(partner, nullptr);
+  ASSERT_NE(timing, nullptr);
+  ASSERT_EQ(partner->count(), 2);
+  EXPECT_EQ(partner->itemText(0), QStringLiteral("Teacher (trained)"));
+  EXPECT_EQ(partner->itemText(1), QStringLiteral("Naive"));
+  ASSERT_EQ(timing->count(), 2);
+  EXPECT_EQ(timing->itemText(0), QStringLiteral("iCub"));
+  EXPECT_EQ(timing->itemText(1), QStringLiteral("Fast"));
+  EXPECT_EQ(setup->partner(), eiha::devices::PartnerProfile::Teacher);
+  EXPECT_EQ(setup->robotProfile(), QStringLiteral("icub"));
+  {
+    const auto request = setup->request();
+    ASSERT_TRUE(request.has_value());
+    EXPECT_EQ(request->partner, eiha::devices::PartnerProfile::Teacher);
+    EXPECT_EQ(request->robotProfile, "icub");
+  }
+  // The condition lists the six presets.
+  auto* condition = setup->findChild<QComboBox*>(QStringLiteral("conditionCombo"));
+  ASSERT_NE(condition, nullptr);
+  QStringList presets;
+  for (int i = 0; i < condition->count(); ++i) presets << condition->itemData(i).toString();
+  EXPECT_EQ(presets, (QStringList{"stm", "truncated", "none", "original-stm", "original-truncated", "original-none"}));
+
+  partner->setCurrentIndex(1);
+  timing->setCurrentIndex(1);
+  EXPECT_EQ(setup->partner(), eiha::devices::PartnerProfile::Naive);
+  EXPECT_EQ(setup->robotProfile(), QStringLiteral("fast"));
+  auto* speed = controls->findChild<QComboBox*>(QStringLiteral("speedCombo"));
+  ASSERT_NE(speed, nullptr);
+  speed->setCurrentIndex(speed->count() - 1);  // as fast as possible
+
+  auto* controller = window.trialController();
+  QSignalSpy shown(controller, &eiha::app::LiveTrialController::stepsShownChanged);
+  QSignalSpy finished(controller, &eiha::app::LiveTrialController::trialFinished);
+  QTest::mouseClick(buttonOf(controls, controls->startAction()), Qt::LeftButton);
+  ASSERT_TRUE(controller->isRunning());
+  EXPECT_FALSE(partner->isEnabled());
+  EXPECT_FALSE(timing->isEnabled());
+  EXPECT_FALSE(condition->isEnabled());
+  while (controller->stepsShown() < 50) ASSERT_TRUE(shown.wait(20000)) << "no progress";
+  QTest::mouseClick(buttonOf(controls, controls->stopAction()), Qt::LeftButton);
+  ASSERT_TRUE(finished.count() > 0 || finished.wait(30000));
+  EXPECT_TRUE(partner->isEnabled());
+  EXPECT_TRUE(timing->isEnabled());
+  const qint64 trialId = finished.first().at(2).toLongLong();
+  ASSERT_GT(trialId, 0);
+
+  eiha::sessions::Database database;
+  eiha::sessions::StoreOptions options;
+  options.recoverInterrupted = false;
+  ASSERT_TRUE(database.open(databasePath_.toStdString(), options).ok());
+  const auto trial = eiha::sessions::TrialDao(database.connection()).get(trialId);
+  EXPECT_NE(trial.sourcesJson.find("\"partner\":\"naive\""), std::string::npos) << trial.sourcesJson;
+  EXPECT_NE(trial.sourcesJson.find("\"robot_profile\":\"fast\""), std::string::npos) << trial.sourcesJson;
+}
+
 TEST_F(WorkbenchWindow, LayoutAndChoicesAreRestoredAfterARestart) {
   {
     MainWindow window;
@@ -203,7 +274,9 @@ TEST_F(WorkbenchWindow, LayoutAndChoicesAreRestoredAfterARestart) {
     window.setMode(MainWindow::Mode::Explore);
     window.runPage()->controls()->setSpeed(5.0);
     window.runPage()->controls()->setTimeLimitMinutes(7);
-    window.runPage()->setup()->setCondition(QStringLiteral("none"));
+    window.runPage()->setup()->setCondition(QStringLiteral("original-none"));
+    window.runPage()->setup()->setPartner(eiha::devices::PartnerProfile::Naive);
+    window.runPage()->setup()->setRobotProfile(QStringLiteral("fast"));
     QDockWidget* drum = window.runPage()->findChild<QDockWidget*>(QStringLiteral("drumDock"));
     ASSERT_NE(drum, nullptr);
     drum->hide();
@@ -214,7 +287,10 @@ TEST_F(WorkbenchWindow, LayoutAndChoicesAreRestoredAfterARestart) {
   EXPECT_EQ(window.mode(), MainWindow::Mode::Explore);
   EXPECT_EQ(window.runPage()->controls()->speed(), 5.0);
   EXPECT_EQ(window.runPage()->controls()->timeLimitMinutes(), 7);
-  EXPECT_EQ(window.runPage()->setup()->condition(), QStringLiteral("none"));
+  EXPECT_EQ(window.runPage()->setup()->condition(), QStringLiteral("original-none"));
+  EXPECT_EQ(window.runPage()->setup()->partner(), eiha::devices::PartnerProfile::Naive);
+  EXPECT_EQ(window.runPage()->setup()->robotProfile(), QStringLiteral("fast"));
+  EXPECT_EQ(window.runPage()->setup()->parameterText(QStringLiteral("layout.bins")), QStringLiteral("5"));
   QDockWidget* drum = window.runPage()->findChild<QDockWidget*>(QStringLiteral("drumDock"));
   ASSERT_NE(drum, nullptr);
   EXPECT_TRUE(drum->isHidden());
