@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "core/quantizer.h"
+
 namespace eiha::core {
 
 std::vector<std::string> EngineParameters::presetNames() {
@@ -9,7 +11,7 @@ std::vector<std::string> EngineParameters::presetNames() {
 }
 
 EngineParameters EngineParameters::asRun(std::string_view condition) {
-  EngineParameters p = *preset(condition);
+  EngineParameters p = preset(condition).value();  // throws std::bad_optional_access for an unknown condition
   p.layout.actionAndRewardVariables = true;  // action and reward were experience variables
   p.layout.bins = 5;                         // the configured 8 never took effect (typo in the key)
   p.motivation = MotivationParameters::original();
@@ -58,7 +60,8 @@ std::vector<std::string> EngineParameters::validate() const {
   std::vector<std::string> problems;
   Checker c{problems};
   const auto& e = experience;
-  c.require(layout.bins >= 2 && layout.bins <= 16, "layout.bins", "must be 2..16", layout.bins);
+  static_assert(Quantizer::kMaxBins == 16, "the message below names the bound");
+  c.require(layout.bins >= 2 && layout.bins <= Quantizer::kMaxBins, "layout.bins", "must be 2..16", layout.bins);
   c.require(e.horizon >= 2 && e.horizon <= 255, "experience.horizon", "must be 2..255 frames", e.horizon);
   c.require(e.granularity >= 1, "experience.granularity", "must be at least 1 frame", e.granularity);
   c.require(e.actionGap >= 0, "experience.action_gap", "must be 0 or more experiences", e.actionGap);

@@ -6,7 +6,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "devices/simulated_partner.h"
+#include "devices/partner_model.h"
 
 namespace eiha::devices {
 

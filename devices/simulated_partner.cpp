@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "devices/partner_behaviour.h"
+
 namespace eiha::devices {
 
 using eiha::core::ActionId;
@@ -28,14 +30,10 @@ SimulatedPartner::SimulatedPartner(SimulatedPartnerParameters parameters, uint64
   queued_.push_back({0, "partner_prefers", 0.0,
                      std::string(R"({"game":")") +
                          std::string(eiha::core::ActionRepertoire::behaviourName(state_.preferred)) + "\"}"});
-  updateHead();
+  turnHeadToGaze(state_, parameters_.headFollow);
 }
 
 int64_t SimulatedPartner::ms(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1000.0)); }
-
-double SimulatedPartner::clippedNormal(double mean, double sd, double lo, double hi) {
-  return std::clamp(random_.normal(mean, sd), lo, hi);
-}
 
 void SimulatedPartner::setGaze(double t_s, GazeTarget target, std::vector<TrialEvent>& events) {
   if (state_.gaze == target) return;
@@ -43,35 +41,7 @@ void SimulatedPartner::setGaze(double t_s, GazeTarget target, std::vector<TrialE
   if (target == GazeTarget::RobotFace)  // glances away are a Poisson process while the partner watches the face
     nextGlance_s_ = t_s - std::log(1.0 - random_.uniform()) / std::max(1e-9, parameters_.glanceRate_hz);
   events.push_back({ms(t_s), "gaze", 0.0, std::string(R"({"target":")") + gazeTargetName(target) + "\"}"});
-  updateHead();
-}
-
-void SimulatedPartner::updateHead() {
-  Vec3 point = SimStage::kRobotHeadCentre;
-  switch (state_.gaze) {
-    case GazeTarget::RobotFace:
-    case GazeTarget::Closed:
-      point = SimStage::kRobotHeadCentre;
-      break;
-    case GazeTarget::RobotBody:
-      point = SimStage::kRobotChest;
-      break;
-    case GazeTarget::RobotHand:
-      point = SimStage::kToyDrum + Vec3{0.0, 0.12, 0.0};
-      break;
-    case GazeTarget::ToyDrum:
-      point = SimStage::kToyDrum;
-      break;
-    case GazeTarget::EDrum:
-      point = SimStage::kEDrum;
-      break;
-    case GazeTarget::Away:
-      point = SimStage::kAwayPoint;
-      break;
-  }
-  const Angles look = partnerLookAngles(point);
-  state_.headYaw_deg = parameters_.headFollow * look.yaw_deg;
-  state_.headPitch_deg = parameters_.headFollow * look.pitch_deg;
+  turnHeadToGaze(state_, parameters_.headFollow);
 }
 
 void SimulatedPartner::startTurn(double t_s, Behaviour game, bool offer, std::vector<TrialEvent>& events) {
@@ -81,21 +51,15 @@ void SimulatedPartner::startTurn(double t_s, Behaviour game, bool offer, std::ve
   if (game == Behaviour::Peekaboo) {
     state_.hiding = true;
     setGaze(t_s, GazeTarget::Closed, events);
-    turnEnd_s_ =
-        t_s + clippedNormal(parameters_.hideMean_s, parameters_.hideSd_s, parameters_.hideMin_s, parameters_.hideMax_s);
+    turnEnd_s_ = t_s + clippedNormal(random_, parameters_.hideMean_s, parameters_.hideSd_s, parameters_.hideMin_s,
+                                     parameters_.hideMax_s);
     events.push_back({ms(t_s), "partner_hide_start", 0.0, reasonDetail(offer)});
   } else {
     state_.drumming = true;
     setGaze(t_s, GazeTarget::EDrum, events);
-    const int span = std::max(0, parameters_.drumBeatsMax - parameters_.drumBeatsMin);
-    const int beats = parameters_.drumBeatsMin + static_cast<int>(random_.below(static_cast<uint64_t>(span) + 1));
-    beatTimes_s_.clear();
-    double t = t_s + parameters_.drumGazeLead_s;
-    for (int i = 0; i < beats; ++i) {
-      beatTimes_s_.push_back(t);
-      t += clippedNormal(parameters_.beatIntervalMean_s, parameters_.beatIntervalSd_s, parameters_.beatIntervalMin_s,
-                         parameters_.beatIntervalMax_s);
-    }
+    beatTimes_s_ = drumBeatTimes(random_, t_s + parameters_.drumGazeLead_s, parameters_.drumBeatsMin,
+                                 parameters_.drumBeatsMax, parameters_.beatIntervalMean_s, parameters_.beatIntervalSd_s,
+                                 parameters_.beatIntervalMin_s, parameters_.beatIntervalMax_s);
     nextBeat_ = 0;
     turnEnd_s_ = beatTimes_s_.back();
   }

@@ -89,8 +89,6 @@ class SimulatedPartner : public PartnerModel {
   void startTurn(double t_s, eiha::core::Behaviour game, bool offer, std::vector<eiha::core::TrialEvent>& events);
   void robotTurnCompleted(double t_s, eiha::core::Behaviour game);
   void noteExchange(double t_s, eiha::core::Behaviour game, std::vector<eiha::core::TrialEvent>& events);
-  void updateHead();
-  double clippedNormal(double mean, double sd, double lo, double hi);
   static int64_t ms(double t_s);
 
   SimulatedPartnerParameters parameters_;

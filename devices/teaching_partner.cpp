@@ -5,8 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "devices/sim_geometry.h"
-#include "devices/sim_scene_camera.h"
+#include "devices/partner_behaviour.h"
 
 namespace eiha::devices {
 
@@ -26,31 +25,21 @@ std::string gameDetail(Behaviour game) {
 
 TeachingPartner::TeachingPartner(TeacherParameters parameters, uint64_t seed) : parameters_(parameters), random_(seed) {
   nextGlance_s_ = nextGlanceAfter(0.0);
-  updateHead();
+  turnHeadToGaze(state_, parameters_.headFollow);
 }
 
 int64_t TeachingPartner::ms(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1000.0)); }
-
-double TeachingPartner::clippedNormal(double mean, double sd, double lo, double hi) {
-  return std::clamp(random_.normal(mean, sd), lo, hi);
-}
 
 double TeachingPartner::nextGlanceAfter(double t_s) {
   if (parameters_.glanceRate_hz <= 0.0) return kNever;
   return t_s - std::log(1.0 - random_.uniform()) / parameters_.glanceRate_hz;
 }
 
-void TeachingPartner::updateHead() {
-  const Angles look = partnerLookAngles(SimSceneCamera::gazePoint(state_.gaze));
-  state_.headYaw_deg = parameters_.headFollow * look.yaw_deg;
-  state_.headPitch_deg = parameters_.headFollow * look.pitch_deg;
-}
-
 void TeachingPartner::setGaze(double t_s, GazeTarget target, std::vector<TrialEvent>& events) {
   if (state_.gaze == target) return;
   state_.gaze = target;
   events.push_back({ms(t_s), "gaze", 0.0, std::string(R"({"target":")") + gazeTargetName(target) + "\"}"});
-  updateHead();
+  turnHeadToGaze(state_, parameters_.headFollow);
 }
 
 void TeachingPartner::robotActionStarted(int64_t t_ms, ActionId action) {
@@ -124,7 +113,7 @@ void TeachingPartner::startAnswer(double t_s, Behaviour game, std::vector<TrialE
   if (game == Behaviour::Peekaboo) {
     state_.hiding = true;
     setGaze(t_s, GazeTarget::Closed, events);
-    hideEnd_s_ = t_s + clippedNormal(parameters_.hideMean_s, parameters_.hideSd_s, parameters_.hideMin_s,
+    hideEnd_s_ = t_s + clippedNormal(random_, parameters_.hideMean_s, parameters_.hideSd_s, parameters_.hideMin_s,
                                      parameters_.hideMax_s);
     events.push_back({ms(t_s), "partner_hide_start", 0.0, kAnswer});
     return;
@@ -132,15 +121,9 @@ void TeachingPartner::startAnswer(double t_s, Behaviour game, std::vector<TrialE
   // Drumming: she plays the pad in front of her while looking at the robot.
   state_.drumming = true;
   setGaze(t_s, GazeTarget::RobotFace, events);
-  const int span = std::max(0, parameters_.drumBeatsMax - parameters_.drumBeatsMin);
-  const int beats = parameters_.drumBeatsMin + static_cast<int>(random_.below(static_cast<uint64_t>(span) + 1));
-  beatTimes_s_.clear();
-  double t = t_s;
-  for (int i = 0; i < beats; ++i) {
-    beatTimes_s_.push_back(t);
-    t += clippedNormal(parameters_.beatIntervalMean_s, parameters_.beatIntervalSd_s, parameters_.beatIntervalMin_s,
-                       parameters_.beatIntervalMax_s);
-  }
+  beatTimes_s_ =
+      drumBeatTimes(random_, t_s, parameters_.drumBeatsMin, parameters_.drumBeatsMax, parameters_.beatIntervalMean_s,
+                    parameters_.beatIntervalSd_s, parameters_.beatIntervalMin_s, parameters_.beatIntervalMax_s);
   nextBeat_ = 0;
 }
 

@@ -96,8 +96,6 @@ class TeachingPartner : public PartnerModel {
   void startAnswer(double t_s, eiha::core::Behaviour game, std::vector<eiha::core::TrialEvent>& events);
   void countAnswer(double t_s, eiha::core::Behaviour game, std::vector<eiha::core::TrialEvent>& events);
   void breakRun() { run_ = 0; }
-  void updateHead();
-  double clippedNormal(double mean, double sd, double lo, double hi);
   double nextGlanceAfter(double t_s);
   bool open(eiha::core::Behaviour game) const { return !retired(game); }
   static int64_t ms(double t_s);

@@ -417,8 +417,6 @@ std::optional<TrialRequest> TrialSetupPanel::request() {
                       {QStringLiteral("drum"), request.drumSource}};
   request.partner = partner();
   request.robotProfile = robotProfile().toStdString();
-  sources[QStringLiteral("partner")] = QString::fromLatin1(eiha::devices::partnerProfileName(request.partner));
-  sources[QStringLiteral("robot_profile")] = robotProfile();
   request.info.sourcesJson = QJsonDocument(sources).toJson(QJsonDocument::Compact).toStdString();
   request.databasePath = database_->text().trimmed();
   return request;
