@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "devices/simulated_partner.h"
+#include "support_partner_script.h"
 
 using namespace eiha::devices;
 using eiha::core::ActionId;
@@ -29,27 +30,8 @@ SimulatedPartnerParameters pinned() {
   return p;
 }
 
-struct Script {
-  SimulatedPartner partner;
-  std::vector<TrialEvent> events;
-  explicit Script(SimulatedPartnerParameters p = pinned(), uint64_t seed = 5) : partner(p, seed) {}
-  Script& act(int64_t start_ms, int64_t end_ms, ActionId a) {
-    partner.advance(start_ms, events);
-    partner.robotActionStarted(start_ms, a);
-    partner.advance(end_ms, events);
-    partner.robotActionEnded(end_ms, a);
-    return *this;
-  }
-  Script& until(int64_t t_ms) {
-    partner.advance(t_ms, events);
-    return *this;
-  }
-  std::vector<TrialEvent> of(const std::string& kind) const {
-    std::vector<TrialEvent> out;
-    for (const auto& e : events)
-      if (e.kind == kind) out.push_back(e);
-    return out;
-  }
+struct Script : PartnerScript<Script, SimulatedPartner> {
+  explicit Script(SimulatedPartnerParameters p = pinned(), uint64_t seed = 5) : PartnerScript(p, seed) {}
 };
 
 }  // namespace

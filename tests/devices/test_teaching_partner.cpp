@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "devices/teaching_partner.h"
+#include "support_partner_script.h"
 
 using namespace eiha::devices;
 using eiha::core::ActionId;
@@ -28,28 +29,9 @@ TeacherParameters pinned() {
   return p;
 }
 
-struct Script {
-  TeachingPartner partner;
-  std::vector<TrialEvent> events;
-  explicit Script(TeacherParameters p = pinned(), uint64_t seed = 7) : partner(p, seed) {}
-  Script& act(int64_t start_ms, int64_t end_ms, ActionId a) {
-    partner.advance(start_ms, events);
-    partner.robotActionStarted(start_ms, a);
-    partner.advance(end_ms, events);
-    partner.robotActionEnded(end_ms, a);
-    return *this;
-  }
-  Script& until(int64_t t_ms) {
-    partner.advance(t_ms, events);
-    return *this;
-  }
+struct Script : PartnerScript<Script, TeachingPartner> {
+  explicit Script(TeacherParameters p = pinned(), uint64_t seed = 7) : PartnerScript(p, seed) {}
   GazeTarget gaze() const { return partner.state().gaze; }
-  std::vector<TrialEvent> of(const std::string& kind) const {
-    std::vector<TrialEvent> out;
-    for (const auto& e : events)
-      if (e.kind == kind) out.push_back(e);
-    return out;
-  }
   /// Times of the gaze events with this target.
   std::vector<int64_t> gazeTimes(const char* target) const {
     std::vector<int64_t> out;
