@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "devices/simulated_partner.h"
-#include "support_partner_script.h"
+#include "tests/devices/support_partner_script.h"
 
 using namespace eiha::devices;
 using eiha::core::ActionId;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "devices/teaching_partner.h"
-#include "support_partner_script.h"
+#include "tests/devices/support_partner_script.h"
 
 using namespace eiha::devices;
 using eiha::core::ActionId;
