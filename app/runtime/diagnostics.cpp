@@ -288,7 +288,11 @@ void DiagnosticsObserver::trialStarted(const TrialInfo& info, const eiha::core::
   condition_ = info.condition;
   seed_ = info.seed;
   const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(info.parametersJson));
-  if (doc.isObject()) stmWindow_s_ = parametersFromJson(doc.object()).stm.memLength_s;
+  if (!doc.isObject()) return;
+  // The window the memory really holds: resolution x mem_length samples arriving at the
+  // frame rate (the original presets' 20 Hz module on 10 Hz input holds 8 s, not 4 s).
+  const eiha::core::EngineParameters p = parametersFromJson(doc.object());
+  stmWindow_s_ = p.stm.windowSamples() / p.frameRate_hz;
 }
 
 void DiagnosticsObserver::agentStepped(const eiha::core::AgentSnapshot& snapshot) {

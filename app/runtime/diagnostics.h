@@ -107,7 +107,7 @@ struct TrialDiagnostics {
 };
 
 /// Computes a trial's diagnostics from its events (in time order) and its
-/// step records. `stmWindow_s` is the STM window W (stm.mem_length_s) used to
+/// step records. `stmWindow_s` is the STM window W (samples held / frame rate) used to
 /// classify hide reward; the trial ends at the later of the last step and the
 /// last event. Pure function. Throws std::invalid_argument (from the log
 /// builder) for an action event with an unknown action name.
@@ -126,6 +126,8 @@ class DiagnosticsObserver : public TrialObserver {
 
   /// The diagnostics, set once the trial has ended (labels: condition and seed of the trial).
   const std::optional<TrialDiagnostics>& result() const { return result_; }
+  /// The STM window (s) the hide reward is classified with, from the trial's parameters.
+  double stmWindow_s() const { return stmWindow_s_; }
 
  private:
   std::vector<eiha::core::TrialEvent> events_;

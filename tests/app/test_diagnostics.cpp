@@ -3,6 +3,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonDocument>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <fstream>
@@ -11,6 +12,7 @@
 
 #include "app/runtime/diagnostics.h"
 #include "app/runtime/experiment.h"
+#include "app/runtime/parameters_json.h"
 
 using namespace eiha::app;
 using eiha::core::ActionId;
@@ -287,6 +289,22 @@ TEST(Diagnostics, WindowLengthDecidesTheHideSource) {
   EXPECT_EQ(d.hideFromPartner, 4);
   EXPECT_EQ(d.hideFromLookAway, 2);
   EXPECT_EQ(d.hideOther, 1);
+}
+
+// The observer's window is what the memory holds at the 10 Hz frame rate:
+// stm 10 Hz x 4 s = 40 samples = 4 s; original-stm 20 x 4 = 80 samples = 8 s;
+// original-truncated 20 x 1 = 20 samples = 2 s.
+TEST(Diagnostics, ObserverWindowIsTheSamplesTheMemoryHolds) {
+  const std::map<std::string, double> expected{{"stm", 4.0}, {"original-stm", 8.0}, {"original-truncated", 2.0}};
+  for (const auto& [preset, window_s] : expected) {
+    TrialInfo info;
+    info.parametersJson = QJsonDocument(parametersToJson(*eiha::core::EngineParameters::preset(preset)))
+                              .toJson(QJsonDocument::Compact)
+                              .toStdString();
+    DiagnosticsObserver observer;
+    observer.trialStarted(info, eiha::core::SensorLayout::paperDefault());
+    EXPECT_DOUBLE_EQ(observer.stmWindow_s(), window_s) << preset;
+  }
 }
 
 TEST(Diagnostics, PoolingSumsCountsAndAveragesPerTrial) {
