@@ -26,7 +26,7 @@ FisherResult fisherExact(int a, int b, int c, int d) {
   const double logTotal = logChoose(n, colSuccess);
   auto p = [&](int x) { return std::exp(logChoose(rowA, x) + logChoose(rowB, colSuccess - x) - logTotal); };
   const double observed = p(a);
-  FisherResult r{0.0, 0.0, 0.0};
+  FisherResult r{0.0, 0.0, 0.0, std::min(1.0, observed)};
   for (int x = lo; x <= hi; ++x) {
     const double px = p(x);
     if (x <= a) r.less += px;
@@ -42,6 +42,14 @@ FisherResult fisherExact(int a, int b, int c, int d) {
 std::optional<double> mean(const std::vector<double>& values) {
   if (values.empty()) return std::nullopt;
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+std::optional<double> sampleStandardDeviation(const std::vector<double>& values) {
+  if (values.size() < 2) return std::nullopt;
+  const double m = *mean(values);
+  double squares = 0.0;
+  for (double v : values) squares += (v - m) * (v - m);
+  return std::sqrt(squares / static_cast<double>(values.size() - 1));
 }
 
 std::optional<PermutationResult> permutationTest(const std::vector<double>& x, const std::vector<double>& y,

@@ -17,6 +17,9 @@ struct FisherResult {
   double twoSided = 1.0;  ///< sum of P(table) over tables no more likely than the observed one
   double less = 1.0;      ///< one-sided, alternative: A succeeds less often than B (P(X <= a))
   double greater = 1.0;   ///< one-sided, alternative: A succeeds more often than B (P(X >= a))
+  /// P(observed table) alone. NOT a p-value: it leaves out the more extreme
+  /// tables (e.g. 4/5 against 3/5: 0.4167, while the one-sided p is 0.5).
+  double observedTableProbability = 1.0;
 };
 
 /// Fisher's exact test. Counts must be >= 0 (std::invalid_argument otherwise).
@@ -45,5 +48,8 @@ std::optional<PermutationResult> exactPermutationTest(const std::vector<double>&
 
 /// Arithmetic mean; nullopt when empty.
 std::optional<double> mean(const std::vector<double>& values);
+
+/// Sample standard deviation (divisor n - 1); nullopt for fewer than two values.
+std::optional<double> sampleStandardDeviation(const std::vector<double>& values);
 
 }  // namespace eiha::core

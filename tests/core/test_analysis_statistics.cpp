@@ -99,3 +99,56 @@ TEST(Statistics, Mean) {
   EXPECT_DOUBLE_EQ(*mean({1, 2, 3, 4}), 2.5);
   EXPECT_FALSE(mean({}));
 }
+
+// The paper's drumming result against truncated STM: 4 of 5 against 3 of 5.
+// N = 10, row A = 5, successes = 7, x = 2..5: P(x) = C(5,x) C(5,7-x) / C(10,7)
+// = {10, 50, 50, 10} / 120. Observed x = 4: one-sided greater = (50 + 10)/120 = 0.5,
+// two-sided = 1 (every table is as likely or less). The paper's 0.42 is
+// P(observed table) = 50/120 = 0.4167, which is not a p-value.
+TEST(FisherExact, PaperDrummingStmAgainstTruncatedPointProbabilityIsNotP) {
+  const FisherResult r = fisherExact(4, 1, 3, 2);
+  EXPECT_NEAR(r.greater, 0.5, 1e-12);
+  EXPECT_NEAR(r.less, 110.0 / 120.0, 1e-12);
+  EXPECT_NEAR(r.twoSided, 1.0, 1e-12);
+  EXPECT_NEAR(r.observedTableProbability, 50.0 / 120.0, 1e-12);
+  EXPECT_GT(std::fabs(r.greater - 0.4167), 0.05);
+  EXPECT_GT(std::fabs(r.twoSided - 0.4167), 0.05);
+  // 4/5 against 0/5: P(observed) = 5/210 equals the one-sided p there.
+  EXPECT_NEAR(fisherExact(4, 1, 0, 5).observedTableProbability, 5.0 / 210.0, 1e-12);
+}
+
+// Brute force in the test itself: every way of choosing which 3 of the 7
+// pooled values form x, by bit mask. x = {2, 4, 9}, y = {11, 13, 8, 15}.
+// The randomised test with a fixed seed and 40000 samples must land within
+// 4 standard errors of the enumerated p (and reproduce itself exactly).
+TEST(PermutationTest, FixedSeedAgainstBruteForceEnumeration) {
+  const std::vector<double> x = {2, 4, 9}, y = {11, 13, 8, 15};
+  std::vector<double> pooled(x);
+  pooled.insert(pooled.end(), y.begin(), y.end());
+  const double observed = (11 + 13 + 8 + 15) / 4.0 - (2 + 4 + 9) / 3.0;  // 11.75 - 5 = 6.75
+  int extreme = 0, all = 0;
+  for (int mask = 0; mask < (1 << 7); ++mask) {
+    if (__builtin_popcount(static_cast<unsigned>(mask)) != 3) continue;
+    double sx = 0, sy = 0;
+    for (int i = 0; i < 7; ++i) ((mask >> i) & 1 ? sx : sy) += pooled[static_cast<size_t>(i)];
+    const double diff = sy / 4.0 - sx / 3.0;
+    if (std::fabs(diff) >= std::fabs(observed) - 1e-9) ++extreme;
+    ++all;
+  }
+  ASSERT_EQ(all, 35);  // C(7,3)
+  const double exactP = static_cast<double>(extreme) / all;
+  const auto r = permutationTest(x, y, 40000, 20261216);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->samples, 40000);
+  EXPECT_DOUBLE_EQ(r->meanDifference, observed);
+  const double se = std::sqrt(exactP * (1 - exactP) / 40000);
+  EXPECT_NEAR(r->pTwoSided, exactP, 4 * se + 1.0 / 40001);
+  EXPECT_EQ(permutationTest(x, y, 40000, 20261216)->pTwoSided, r->pTwoSided);
+  EXPECT_NEAR(exactPermutationTest(x, y)->pTwoSided, exactP, 1e-12);
+}
+
+// {2, 4, 4, 4, 5, 5, 7, 9}: mean 5, squared deviations sum 32, / 7.
+TEST(Statistics, SampleStandardDeviation) {
+  EXPECT_NEAR(*sampleStandardDeviation({2, 4, 4, 4, 5, 5, 7, 9}), std::sqrt(32.0 / 7.0), 1e-12);
+  EXPECT_FALSE(sampleStandardDeviation({3.0}));
+}
