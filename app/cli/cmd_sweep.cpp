@@ -10,6 +10,7 @@
 #include "app/cli/command.h"
 #include "app/cli/options.h"
 #include "app/cli/run_options.h"
+#include "app/runtime/results_plots.h"
 #include "app/runtime/sweep.h"
 
 namespace eiha::cli {
@@ -19,19 +20,6 @@ const char* kUsage =
     "Usage: eiha sweep --parameter KEY --values V1,V2,... [--base stm|truncated|none|FILE.json] [--trials 30]\n"
     "                  [--minutes 10] [--seed S] [--jobs J] [--partner teacher|naive] [--robot icub|fast]\n"
     "                  [--csv FILE] [--png FILE]";
-
-/// A QApplication for the plot (QCustomPlot is a widget). Without a display the
-/// offscreen platform is used, so no environment setting is needed.
-std::unique_ptr<QApplication> plotApplication() {
-  if (QCoreApplication::instance()) return nullptr;
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
-      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-  static int argc = 1;
-  static char name[] = "eiha";
-  static char* argv[] = {name, nullptr};
-  return std::make_unique<QApplication>(argc, argv);
-}
 
 int sweepCommand(const std::vector<std::string>& args) {
   Options options;
@@ -57,7 +45,7 @@ int sweepCommand(const std::vector<std::string>& args) {
   config.partner = run.partner;
   config.robotProfile = run.robotProfile;
   const std::optional<std::string> png = options.optional("png");
-  const std::unique_ptr<QApplication> application = png ? plotApplication() : nullptr;
+  const std::unique_ptr<QApplication> application = png ? app::plotApplication() : nullptr;
   config.progress = printTrialProgress;
 
   const eiha::app::SweepResults results = eiha::app::runSweep(config);
