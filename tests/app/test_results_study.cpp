@@ -1,0 +1,312 @@
+// The results of a study database built by the test with known outcomes
+// (tests/app/support_results_study.h): every number worked out by hand or by
+// enumeration in this file; coders, consensus, exclusions, agreement, the
+// CSV tables and the command line; and a simulated experiment analysed from
+// its recorded logs the same way.
+
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <cmath>
+
+#include "app/runtime/experiment.h"
+#include "app/runtime/results_source.h"
+#include "app/runtime/results_tables.h"
+#include "sessions/annotation_dao.h"
+#include "sessions/csv_table.h"
+#include "sessions/database.h"
+#include "sessions/trial_dao.h"
+#include "tests/app/support_results_study.h"
+
+namespace {
+
+using namespace eiha;
+using app::ResultsRequest;
+using app::ResultsSource;
+using core::Behaviour;
+
+/// Exact two-sided permutation p of mean(y) - mean(x) by enumerating every
+/// split of the pooled values (bit masks), independent of core::statistics.
+double enumeratedP(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<double> pooled(x);
+  pooled.insert(pooled.end(), y.begin(), y.end());
+  double sx = 0, sy = 0;
+  for (double v : x) sx += v;
+  for (double v : y) sy += v;
+  const double observed = sy / y.size() - sx / x.size();
+  const int n = static_cast<int>(pooled.size());
+  int extreme = 0, all = 0;
+  for (int mask = 0; mask < (1 << n); ++mask) {
+    if (__builtin_popcount(static_cast<unsigned>(mask)) != static_cast<int>(x.size())) continue;
+    double a = 0, b = 0;
+    for (int i = 0; i < n; ++i) ((mask >> i) & 1 ? a : b) += pooled[static_cast<size_t>(i)];
+    if (std::fabs(b / y.size() - a / x.size()) >= std::fabs(observed) - 1e-9) ++extreme;
+    ++all;
+  }
+  return static_cast<double>(extreme) / all;
+}
+
+/// Within 4 standard errors of a randomised p with `samples` draws (plus its 1/(samples+1) offset).
+void expectNearExact(double p, double exact, int samples) {
+  const double se = std::sqrt(exact * (1 - exact) / samples);
+  EXPECT_NEAR(p, exact, 4 * se + 1.0 / (samples + 1)) << "exact " << exact;
+}
+
+class ResultsStudy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(dir_.isValid());
+    path_ = dir_.filePath("study.sqlite").toStdString();
+    app::testing::buildResultsStudy(path_);
+    db_.openOrThrow(path_);
+  }
+  app::StudyReport report(const std::string& source, const std::string& reference = "stm") {
+    ResultsRequest request;
+    request.source = ResultsSource::parse(source);
+    request.study.reference = reference;
+    return app::buildStudyReport(db_, request);
+  }
+  QTemporaryDir dir_;
+  std::string path_;
+  sessions::Database db_;
+};
+
+TEST_F(ResultsStudy, CoderAnnaGivesThePapersTables) {
+  const app::StudyReport r = report("coder:anna");
+  ASSERT_EQ(r.results.conditions, (std::vector<std::string>{"stm", "truncated", "none"}));
+  ASSERT_EQ(r.results.trials.size(), 15u);
+  ASSERT_EQ(r.excluded.size(), 1u);
+  EXPECT_EQ(r.excluded[0].trialId, 16);
+  EXPECT_EQ(r.excluded[0].reason, "status aborted");
+
+  // Peek-a-boo. stm 5/5: 20 30 40 50 60 s, mean 40, SD sqrt((400+100+0+100+400)/4) = sqrt(250).
+  const auto& pStm = r.results.summary(Behaviour::Peekaboo, "stm");
+  EXPECT_EQ(pStm.successes, 5);
+  EXPECT_EQ(pStm.trials, 5);
+  EXPECT_DOUBLE_EQ(pStm.percent, 100.0);
+  EXPECT_NEAR(*pStm.meanTime_s, 40.0, 1e-9);
+  EXPECT_NEAR(*pStm.sdTime_s, std::sqrt(250.0), 1e-9);
+  EXPECT_FALSE(pStm.fisher);
+  // truncated 4/5: 25 35 45 55, mean 40, SD sqrt((225+25+25+225)/3). Fisher [5,0; 4,1]:
+  // successes 9, P(4) = P(5) = 1/2: one-sided (stm more) 0.5, two-sided 1.
+  const auto& pTrunc = r.results.summary(Behaviour::Peekaboo, "truncated");
+  EXPECT_EQ(pTrunc.successes, 4);
+  EXPECT_DOUBLE_EQ(pTrunc.percent, 80.0);
+  EXPECT_NEAR(*pTrunc.meanTime_s, 40.0, 1e-9);
+  EXPECT_NEAR(*pTrunc.sdTime_s, std::sqrt(500.0 / 3.0), 1e-9);
+  EXPECT_NEAR(pTrunc.fisher->greater, 0.5, 1e-12);
+  EXPECT_NEAR(pTrunc.fisher->twoSided, 1.0, 1e-12);
+  ASSERT_EQ(pTrunc.times_s.size(), 5u);
+  EXPECT_FALSE(pTrunc.times_s[3]);  // trial 9: X
+  // Equal means: every relabelling is at least as extreme as 0, p = (1 + 1000) / 1001 = 1.
+  EXPECT_NEAR(pTrunc.permutation->meanDifference, 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(pTrunc.permutation->pTwoSided, 1.0);
+  EXPECT_EQ(pTrunc.permutation->samples, 1000);
+  // none 5/5 at 30 s: mean 30, SD 0, diff -10; Fisher [5,0; 5,0] = 1.
+  const auto& pNone = r.results.summary(Behaviour::Peekaboo, "none");
+  EXPECT_NEAR(*pNone.sdTime_s, 0.0, 1e-9);
+  EXPECT_NEAR(pNone.fisher->greater, 1.0, 1e-12);
+  EXPECT_NEAR(pNone.permutation->meanDifference, -10.0, 1e-9);
+  expectNearExact(pNone.permutation->pTwoSided, enumeratedP({20, 30, 40, 50, 60}, {30, 30, 30, 30, 30}), 1000);
+
+  // Drumming. stm 4/5: 100 120 140 160, mean 130, SD sqrt(2000/3).
+  const auto& dStm = r.results.summary(Behaviour::Drumming, "stm");
+  EXPECT_EQ(dStm.successes, 4);
+  EXPECT_NEAR(*dStm.meanTime_s, 130.0, 1e-9);
+  EXPECT_NEAR(*dStm.sdTime_s, std::sqrt(2000.0 / 3.0), 1e-9);
+  // truncated 3/5: 300 320 340, mean 320, SD 20. Fisher [4,1; 3,2]: successes 7,
+  // P(x) = {10, 50, 50, 10}/120 for x = 2..5: one-sided P(x >= 4) = 0.5, two-sided 1;
+  // P(observed) = 50/120 = 0.4167 is no p-value and appears in no table.
+  const auto& dTrunc = r.results.summary(Behaviour::Drumming, "truncated");
+  EXPECT_EQ(dTrunc.successes, 3);
+  EXPECT_DOUBLE_EQ(dTrunc.percent, 60.0);
+  EXPECT_NEAR(*dTrunc.sdTime_s, 20.0, 1e-9);
+  EXPECT_NEAR(dTrunc.fisher->greater, 0.5, 1e-12);
+  EXPECT_NEAR(dTrunc.fisher->twoSided, 1.0, 1e-12);
+  // diff 190; with y the 3 truncated values, diff = (7 Sy - 4440) / 12, |diff| >= 190 only
+  // for Sy = 960 (the observed split): exact p = 1 / C(7,3) = 1/35.
+  EXPECT_NEAR(dTrunc.permutation->meanDifference, 190.0, 1e-9);
+  EXPECT_NEAR(enumeratedP({100, 120, 140, 160}, {300, 320, 340}), 1.0 / 35.0, 1e-12);
+  expectNearExact(dTrunc.permutation->pTwoSided, 1.0 / 35.0, 1000);
+  // none 0/5: Fisher [4,1; 0,5]: P(x) = {5, 50, 100, 50, 5}/210: one-sided 5/210 = 0.0238
+  // (the paper's 0.02), two-sided 10/210; no learning times to compare.
+  const auto& dNone = r.results.summary(Behaviour::Drumming, "none");
+  EXPECT_EQ(dNone.successes, 0);
+  EXPECT_NEAR(dNone.fisher->greater, 5.0 / 210.0, 1e-12);
+  EXPECT_NEAR(dNone.fisher->twoSided, 10.0 / 210.0, 1e-12);
+  EXPECT_FALSE(dNone.permutation);
+  EXPECT_FALSE(dNone.meanTime_s);
+
+  // Per trial: trial 1 learns both (3 answered of 4 robot turns each, 3 + 3 human
+  // turns); trial 5 misses drumming (2 answered of 3, 3 + 2 human turns).
+  const auto& t1 = r.results.trials[0];
+  EXPECT_EQ(t1.trialId, 1);
+  EXPECT_EQ(t1.humanTurns, 6);
+  EXPECT_NEAR(*t1.behaviours[0].learningTime_s, 20.0, 1e-9);
+  EXPECT_EQ(t1.behaviours[0].robotTurns, 4);
+  EXPECT_EQ(t1.behaviours[0].answeredTurns, 3);
+  const auto& t5 = r.results.trials[4];
+  EXPECT_EQ(t5.humanTurns, 5);
+  EXPECT_FALSE(t5.behaviours[1].learned);
+  EXPECT_EQ(t5.behaviours[1].robotTurns, 3);
+  EXPECT_EQ(t5.behaviours[1].answeredTurns, 2);
+}
+
+TEST_F(ResultsStudy, TablesLabelTheTestsAndNeverShowThePointProbability) {
+  const std::string text = app::formatStudyReport(report("coder:anna"));
+  EXPECT_NE(text.find("one-sided (H1: stm learns more often)"), std::string::npos) << text;
+  EXPECT_NE(text.find("two-sided, 1000 samples, seed 1"), std::string::npos) << text;
+  EXPECT_NE(text.find("drumming  none        0/5      0%       0.024               0.048"), std::string::npos) << text;
+  EXPECT_NE(text.find("drumming  truncated   3/5      60%      0.500               1.000"), std::string::npos) << text;
+  EXPECT_NE(text.find("300.0 320.0 X 340.0 X"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.417"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.42"), std::string::npos) << text;
+  EXPECT_NE(text.find("16     stm         status aborted"), std::string::npos) << text;
+
+  const auto summary = app::studySummaryCsv(report("coder:anna").results);
+  ASSERT_EQ(summary.rows.size(), 6u);
+  const size_t one = summary.requireColumn("fisher_p_one_sided_reference_more", "summary");
+  const size_t samples = summary.requireColumn("permutation_samples", "summary");
+  EXPECT_EQ(summary.rows[5][0], "drumming");
+  EXPECT_EQ(summary.rows[5][1], "none");
+  EXPECT_NEAR(std::stod(summary.rows[5][one]), 5.0 / 210.0, 1e-12);
+  EXPECT_EQ(summary.rows[4][samples], "1000");
+  const auto trials = app::studyTrialsCsv(report("coder:anna").results);
+  ASSERT_EQ(trials.rows.size(), 15u);
+  EXPECT_EQ(trials.rows[8][trials.requireColumn("peekaboo_learned", "trials")], "false");
+  EXPECT_EQ(trials.rows[8][trials.requireColumn("peekaboo_learning_time_s", "trials")], "");
+  EXPECT_EQ(trials.rows[5][trials.requireColumn("drumming_learning_time_s", "trials")], "300");
+}
+
+TEST_F(ResultsStudy, OtherCodersConsensusAndReference) {
+  // ben coded the stm trials only, 200 ms after anna: the same learning times.
+  const app::StudyReport ben = report("coder:ben");
+  EXPECT_EQ(ben.results.conditions, (std::vector<std::string>{"stm"}));
+  EXPECT_EQ(ben.results.trials.size(), 5u);
+  EXPECT_EQ(ben.excluded.size(), 11u);
+  EXPECT_EQ(ben.excluded[0].reason, "not coded by ben");
+  EXPECT_NEAR(*ben.results.summary(Behaviour::Drumming, "stm").meanTime_s, 130.0, 1e-9);
+  // Consensus: every event pairs (200 ms apart), the mean of each pair is anna + 100 ms.
+  const app::StudyReport both = report("consensus:anna,ben");
+  EXPECT_EQ(both.results.trials.size(), 5u);
+  EXPECT_NEAR(*both.results.trials[0].behaviours[0].learningTime_s, 20.0, 1e-9);
+  EXPECT_NEAR(*both.results.summary(Behaviour::Peekaboo, "stm").meanTime_s, 40.0, 1e-9);
+  // Truncated as the reference: [4,1; 5,0] for peek-a-boo: P(x >= 4) = 1.
+  const app::StudyReport truncated = report("coder:anna", "truncated");
+  EXPECT_EQ(truncated.results.conditions.front(), "truncated");
+  EXPECT_NEAR(truncated.results.summary(Behaviour::Peekaboo, "stm").fisher->greater, 1.0, 1e-12);
+  EXPECT_THROW(report("coder:anna", "long-stm"), std::invalid_argument);
+  EXPECT_THROW(ResultsSource::parse("coder:"), std::invalid_argument);
+  EXPECT_THROW(ResultsSource::parse("consensus:anna"), std::invalid_argument);
+  EXPECT_EQ(ResultsSource::parse("consensus:anna,ben").text(), "consensus:anna,ben");
+  EXPECT_EQ(app::codersOf(db_), (std::vector<std::string>{"anna", "ben"}));
+}
+
+// The hand case of the core tests as two coders of one 1 s trial:
+// anna: robot [0,400), human [600,1000); ben: robot [0,300), human [500,1000).
+// Categories sorted: human, robot, (none); confusion rows anna, columns ben:
+// human (4,0,0), robot (0,3,1), none (1,0,1); kappa 0.44 / 0.64 = 0.6875.
+TEST(ResultsAgreement, TwoCodersOfOneTrialByHand) {
+  QTemporaryDir dir;
+  const std::string path = dir.filePath("agreement.sqlite").toStdString();
+  sessions::Database db;
+  db.openOrThrow(path);
+  sessions::TrialDao trials(db.connection());
+  const int64_t id = trials.insert({"agreement", "P02", "stm", "{}", 1, "{}", ""}, "");
+  trials.finish(id, {"complete", "", 1000});
+  sessions::AnnotationDao annotations(db.connection());
+  const std::string robot = "robot peek-a-boo turn", human = "human peek-a-boo turn";
+  annotations.insert({0, id, "anna", "turns", robot, 0, 400, "manual", "", ""});
+  annotations.insert({0, id, "anna", "turns", human, 600, 1000, "manual", "", ""});
+  annotations.insert({0, id, "ben", "turns", robot, 0, 300, "manual", "", ""});
+  annotations.insert({0, id, "ben", "turns", human, 500, 1000, "manual", "", ""});
+  const app::TrialAgreement a = app::trialAgreement(db, id, "anna", "ben");
+  EXPECT_EQ(a.grid.categories, (std::vector<std::string>{human, robot, "(none)"}));
+  EXPECT_EQ(a.grid.confusion, (std::vector<std::vector<int64_t>>{{4, 0, 0}, {0, 3, 1}, {1, 0, 1}}));
+  EXPECT_NEAR(*a.grid.overall.kappa, 0.6875, 1e-12);
+  // Both labels match within 500 ms (ends 100 apart, starts 100 apart): F1 1; not within 50 ms.
+  EXPECT_NEAR(*a.events.overall.f1, 1.0, 1e-12);
+  EXPECT_NEAR(*app::trialAgreement(db, id, "anna", "ben", 100, 50).events.overall.f1, 0.0, 1e-12);
+  const std::string text = app::formatAgreement(a);
+  EXPECT_NE(text.find("Cohen's kappa overall 0.688 (100 ms grid)"), std::string::npos) << text;
+  const auto csv = app::agreementCsv(a);
+  EXPECT_EQ(csv.rows.back()[0], "(all)");
+  EXPECT_EQ(csv.rows.back()[csv.requireColumn("grid_ms", "agreement")], "100");
+  try {
+    app::trialAgreement(db, id, "anna", "carl");
+    FAIL() << "no error for a coder without events";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("coder 'carl' has no coded events in trial 1"), std::string::npos) << e.what();
+  }
+}
+
+// A simulated study recorded by the experiment runner is analysed from its
+// logs the same way: the outcome of every trial equals what the experiment
+// computed while it ran (3 conditions x 1 trial x 3 simulated minutes).
+TEST(ResultsSimulated, ExperimentDatabaseFromTheLogs) {
+  QTemporaryDir dir;
+  app::ExperimentConfig config;
+  config.trials = 1;
+  config.minutes = 3.0;
+  config.seed = 5;
+  config.dbPath = dir.filePath("sim.sqlite").toStdString();
+  const app::ExperimentResults experiment = app::runExperiment(config);
+  sessions::Database db;
+  db.openOrThrow(config.dbPath);
+  ResultsRequest request;
+  const app::StudyReport logs = app::buildStudyReport(db, request);
+  ASSERT_EQ(logs.results.trials.size(), experiment.trials.size());
+  EXPECT_TRUE(logs.excluded.empty());
+  for (const auto& trial : experiment.trials) {
+    const auto row = std::find_if(logs.results.trials.begin(), logs.results.trials.end(),
+                                  [&](const core::TrialResultRow& r) { return r.trialId == *trial.trialId; });
+    ASSERT_NE(row, logs.results.trials.end());
+    EXPECT_EQ(row->condition, trial.condition);
+    for (int b = 0; b < core::kBehaviourCount; ++b) {
+      EXPECT_EQ(row->behaviours[b].learned, trial.outcomes[b].learned) << trial.condition << " " << b;
+      EXPECT_EQ(row->behaviours[b].learningTime_s, trial.outcomes[b].learningTime_s);
+      EXPECT_EQ(row->behaviours[b].robotTurns, trial.outcomes[b].robotTurns);
+    }
+  }
+  request.source = ResultsSource::parse("proposed");
+  EXPECT_EQ(app::buildStudyReport(db, request).results.trials.size(), 3u);
+}
+
+// The command line on the study: the table, the CSV pair and the plots as PNG and PDF.
+TEST_F(ResultsStudy, ResultsAndAgreementCommands) {
+  const QString eiha = QStringLiteral(EIHA_BINARY_DIR "/app/eiha");
+  if (!QFile::exists(eiha)) GTEST_SKIP() << "eiha not built";
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  for (const char* name : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"}) env.remove(name);
+  QProcess process;
+  process.setProcessEnvironment(env);
+  const QString csv = dir_.filePath("out.csv"), plots = dir_.filePath("plots");
+  process.start(eiha, {"results", "--db", QString::fromStdString(path_), "--source", "coder:anna", "--csv", csv,
+                       "--plots", plots});
+  ASSERT_TRUE(process.waitForFinished(60000));
+  const std::string out = process.readAllStandardOutput().toStdString();
+  EXPECT_EQ(process.exitCode(), 0) << process.readAllStandardError().toStdString();
+  EXPECT_NE(out.find("drumming  none        0/5      0%       0.024"), std::string::npos) << out;
+  EXPECT_EQ(sessions::CsvTable::read(csv.toStdString()).rows.size(), 6u);
+  EXPECT_EQ(sessions::CsvTable::read(dir_.filePath("out-trials.csv").toStdString()).rows.size(), 15u);
+  for (const char* name : {"success", "learning-time-peekaboo", "learning-time-drumming"}) {
+    QFile png(plots + "/" + name + ".png"), pdf(plots + "/" + name + ".pdf");
+    ASSERT_TRUE(png.open(QIODevice::ReadOnly)) << name;
+    EXPECT_TRUE(png.read(8).startsWith("\x89PNG")) << name;
+    ASSERT_TRUE(pdf.open(QIODevice::ReadOnly)) << name;
+    EXPECT_TRUE(pdf.read(5).startsWith("%PDF-")) << name;
+  }
+  process.start(eiha, {"results", "--db", QString::fromStdString(path_), "--source", "coder"});
+  ASSERT_TRUE(process.waitForFinished(20000));
+  EXPECT_NE(process.exitCode(), 0);
+  EXPECT_NE(process.readAllStandardError().toStdString().find("unknown results source 'coder'"), std::string::npos);
+  process.start(eiha, {"agreement", "--db", QString::fromStdString(path_), "--trial", "1", "--coders", "anna,ben"});
+  ASSERT_TRUE(process.waitForFinished(20000));
+  EXPECT_EQ(process.exitCode(), 0) << process.readAllStandardError().toStdString();
+  // Every event of ben is 200 ms after anna's: all match at 500 ms.
+  EXPECT_NE(process.readAllStandardOutput().toStdString().find("(all)"), std::string::npos);
+}
+
+}  // namespace
