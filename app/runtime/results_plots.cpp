@@ -20,18 +20,26 @@ const QColor kDrummingColour(0xff, 0x7f, 0x0e);
 QColor colourOf(Behaviour b) { return b == Behaviour::Peekaboo ? kPeekabooColour : kDrummingColour; }
 QString gameTitle(Behaviour b) { return b == Behaviour::Peekaboo ? QStringLiteral("peek-a-boo") : QStringLiteral("drumming"); }
 
+/// Clears the plot's data and items and sets its title; the first time, lays
+/// it out as title, legend (one row, outside the axes, so it hides no bar) and axes.
 void resetPlot(QCustomPlot& plot, const QString& title) {
   plot.clearPlottables();
   plot.clearItems();
-  if (plot.plotLayout()->rowCount() > 1) {
-    plot.plotLayout()->removeAt(0);
-    plot.plotLayout()->simplify();
+  plot.xAxis->setTicker(QSharedPointer<QCPAxisTicker>::create());
+  plot.legend->setVisible(true);
+  if (auto* heading = qobject_cast<QCPTextElement*>(plot.plotLayout()->element(0, 0))) {
+    heading->setText(title);
+    return;
   }
   plot.plotLayout()->insertRow(0);
-  auto* heading = new QCPTextElement(&plot, title, QFont(QStringLiteral("DejaVu Sans"), 11, QFont::Bold));
-  plot.plotLayout()->addElement(0, 0, heading);
-  plot.legend->setVisible(true);
-  plot.xAxis->setTicker(QSharedPointer<QCPAxisTicker>::create());
+  plot.plotLayout()->addElement(0, 0, new QCPTextElement(&plot, title, QFont(QStringLiteral("DejaVu Sans"), 11, QFont::Bold)));
+  plot.plotLayout()->insertRow(1);
+  plot.plotLayout()->addElement(1, 0, plot.legend);
+  plot.legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  plot.legend->setBorderPen(Qt::NoPen);
+  plot.legend->setMargins(QMargins(4, 0, 4, 0));
+  plot.plotLayout()->setRowStretchFactor(0, 0.001);
+  plot.plotLayout()->setRowStretchFactor(1, 0.001);
 }
 
 QCPBars* addBars(QCustomPlot& plot, const QString& name, const QColor& colour) {
@@ -85,9 +93,8 @@ void plotSuccess(QCustomPlot& plot, const core::StudyResults& results) {
   }
   plot.xAxis->setRange(0.4, static_cast<double>(results.conditions.size()) + 0.6);
   plot.xAxis->setLabel(QStringLiteral("condition"));
-  plot.yAxis->setRange(0, 115);
+  plot.yAxis->setRange(0, 110);
   plot.yAxis->setLabel(QStringLiteral("trials learned (%)"));
-  plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
   plot.replot();
 }
 
@@ -106,7 +113,8 @@ void plotLearningTimes(QCustomPlot& plot, const core::StudyResults& results, Beh
     x += 1.0;  // a gap between conditions
     for (size_t k = 0; k < s.times_s.size(); ++k) {
       x += 1.0;
-      ticker->addTick(x, QStringLiteral("%1\n%2").arg(k + 1).arg(k == 0 ? QString::fromStdString(s.condition) : QString()));
+      const bool middle = k == (s.times_s.size() - 1) / 2;  // the condition's name under its middle trial
+      ticker->addTick(x, QStringLiteral("%1\n%2").arg(k + 1).arg(middle ? QString::fromStdString(s.condition) : QString()));
       if (s.times_s[k]) {
         bars->addData(x, *s.times_s[k]);
         maxTime = std::max(maxTime, *s.times_s[k]);
@@ -122,7 +130,6 @@ void plotLearningTimes(QCustomPlot& plot, const core::StudyResults& results, Beh
   plot.xAxis->setLabel(QStringLiteral("trial, by condition"));
   plot.yAxis->setRange(0, top);
   plot.yAxis->setLabel(QStringLiteral("learning time (s)"));
-  plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
   plot.replot();
 }
 
@@ -155,9 +162,8 @@ void plotAgreement(QCustomPlot& plot, const TrialAgreement& a) {
   }
   plot.xAxis->setTicker(ticker);
   plot.xAxis->setRange(0.4, static_cast<double>(a.events.labels.size()) + 0.6);
-  plot.yAxis->setRange(std::min(0.0, lowest - 0.05), 1.3);
+  plot.yAxis->setRange(std::min(0.0, lowest - 0.05), 1.05);
   plot.yAxis->setLabel(QStringLiteral("kappa / F1"));
-  plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
   plot.replot();
 }
 

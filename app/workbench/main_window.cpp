@@ -12,6 +12,7 @@
 #include "app/version.h"
 #include "app/workbench/explore_page.h"
 #include "app/workbench/live_trial_controller.h"
+#include "app/workbench/results_page.h"
 #include "app/workbench/run_page.h"
 #include "app/workbench/session_browser.h"
 #include "app/workbench/trial_controls.h"
@@ -59,7 +60,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   modes_->addTab(run_, tr("Run"));
   modes_->addTab(explore_, tr("Explore"));
   modes_->addTab(placeholder(tr("Code mode: video coding of turns (planned)"), modes_), tr("Code"));
-  modes_->addTab(placeholder(tr("Results mode: per-condition statistics (planned)"), modes_), tr("Results"));
+  results_ = new ResultsPage(modes_);
+  modes_->addTab(results_, tr("Results"));
+  // The Results mode shows the study the trials are recorded to, re-read each time it is opened.
+  connect(modes_, &QTabWidget::currentChanged, this, [this](int index) {
+    if (modes_->widget(index) == results_) results_->setDatabasePath(run_->setup()->databasePath());
+  });
   setCentralWidget(modes_);
 
   statusStrip_ = new widgets::DeviceStatusStrip(this);

@@ -12,10 +12,11 @@ namespace eiha::app {
 
 class ExplorePage;
 class LiveTrialController;
+class ResultsPage;
 class RunPage;
 
 /// The workbench's main window: a thin shell that assembles the modes (Run,
-/// Explore; Code and Results are placeholders for later), the status bar
+/// Explore, Results; Code is a placeholder for later), the status bar
 /// and the window-wide shortcuts, and restores the window layout and last
 /// choices from the settings. GUI thread only.
 class MainWindow : public QMainWindow {
@@ -30,6 +31,7 @@ class MainWindow : public QMainWindow {
   Mode mode() const;
   RunPage* runPage() const { return run_; }
   ExplorePage* explorePage() const { return explore_; }
+  ResultsPage* resultsPage() const { return results_; }
   LiveTrialController* trialController() const { return controller_; }
   widgets::DeviceStatusStrip* statusStrip() const { return statusStrip_; }
   /// Saves geometry, dock layout, mode and the setup's choices (also done on close).
@@ -42,6 +44,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* modes_;
   RunPage* run_;
   ExplorePage* explore_;
+  ResultsPage* results_;
   widgets::DeviceStatusStrip* statusStrip_;
   LiveTrialController* controller_;
   QString lastFailure_;  // why the running trial failed, shown with its end
