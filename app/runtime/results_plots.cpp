@@ -153,11 +153,10 @@ void plotAgreement(QCustomPlot& plot, const TrialAgreement& a) {
     QString name = QString::fromStdString(e.label);
     name.replace(QStringLiteral(" turn"), QStringLiteral("\nturn"));
     ticker->addTick(x, name);
-    for (const auto& k : a.grid.labels)
-      if (k.label == e.label && k.kappa.kappa) {
-        kappa->addData(x, *k.kappa.kappa);
-        lowest = std::min(lowest, *k.kappa.kappa);
-      }
+    if (const auto k = a.grid.kappaOf(e.label).kappa) {
+      kappa->addData(x, *k);
+      lowest = std::min(lowest, *k);
+    }
     if (e.f1) f1->addData(x, *e.f1);
   }
   plot.xAxis->setTicker(ticker);
@@ -178,25 +177,29 @@ void savePlot(QCustomPlot& plot, const QString& path, int width_px, int height_p
   if (!ok) throw std::runtime_error("cannot write plot " + path.toStdString());
 }
 
+QStringList savePlotAsPngAndPdf(QCustomPlot& plot, const QString& directory, const QString& name) {
+  QStringList written;
+  for (const char* suffix : {".png", ".pdf"}) {
+    const QString path = QDir(directory).filePath(name + QLatin1String(suffix));
+    savePlot(plot, path);
+    written << path;
+  }
+  return written;
+}
+
 QStringList saveStudyPlots(const core::StudyResults& results, const QString& directory) {
   if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
     throw std::runtime_error("plotting into " + directory.toStdString() + " needs a QApplication");
   if (!QDir().mkpath(directory)) throw std::runtime_error("cannot create folder " + directory.toStdString());
-  QStringList written;
-  auto save = [&](QCustomPlot& plot, const QString& name) {
-    for (const char* suffix : {".png", ".pdf"}) {
-      const QString path = QDir(directory).filePath(name + QLatin1String(suffix));
-      savePlot(plot, path);
-      written << path;
-    }
-  };
   QCustomPlot success;
   plotSuccess(success, results);
-  save(success, QStringLiteral("success"));
+  QStringList written = savePlotAsPngAndPdf(success, directory, QStringLiteral("success"));
   for (Behaviour b : {Behaviour::Peekaboo, Behaviour::Drumming}) {
     QCustomPlot times;
     plotLearningTimes(times, results, b);
-    save(times, QStringLiteral("learning-time-") + QString::fromStdString(std::string(core::ActionRepertoire::behaviourName(b))));
+    written << savePlotAsPngAndPdf(times, directory,
+                                   QStringLiteral("learning-time-") +
+                                       QString::fromStdString(std::string(core::ActionRepertoire::behaviourName(b))));
   }
   return written;
 }

@@ -33,6 +33,9 @@ void plotAgreement(QCustomPlot& plot, const TrialAgreement& agreement);
 /// path's suffix. Throws std::runtime_error naming the file when it cannot be written.
 void savePlot(QCustomPlot& plot, const QString& path, int width_px = 900, int height_px = 500);
 
+/// Saves `plot` as `directory`/`name`.png and .pdf; returns both paths.
+QStringList savePlotAsPngAndPdf(QCustomPlot& plot, const QString& directory, const QString& name);
+
 /// Writes success, learning-time-peekaboo and learning-time-drumming as .png
 /// and .pdf into `directory` (created if missing); returns the files written.
 /// Needs a QApplication (offscreen is fine). Throws std::runtime_error naming the file.

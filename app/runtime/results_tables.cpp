@@ -164,10 +164,7 @@ std::string formatAgreement(const TrialAgreement& a) {
   out << pad("label", 26) << pad("kappa", 11) << pad("A", 5) << pad("B", 5) << pad("matched", 9) << pad("precision", 11)
       << pad("recall", 8) << "F1\n";
   for (const auto& e : a.events.labels) {
-    std::string kappa = "--";
-    for (const auto& k : a.grid.labels)
-      if (k.label == e.label) kappa = kappaText(k.kappa);
-    out << pad(e.label, 26) << pad(kappa, 11) << pad(std::to_string(e.eventsA), 5) << pad(std::to_string(e.eventsB), 5)
+    out << pad(e.label, 26) << pad(kappaText(a.grid.kappaOf(e.label)), 11) << pad(std::to_string(e.eventsA), 5) << pad(std::to_string(e.eventsB), 5)
         << pad(std::to_string(e.matched), 9) << pad(formatP(e.precision), 11) << pad(formatP(e.recall), 8)
         << formatP(e.f1) << "\n";
   }
@@ -187,12 +184,7 @@ sessions::CsvTable agreementCsv(const TrialAgreement& a) {
                           std::to_string(e.eventsB), std::to_string(e.matched), csvNumber(e.precision),
                           csvNumber(e.recall), csvNumber(e.f1), std::to_string(a.events.tolerance_ms)});
   };
-  for (const auto& e : a.events.labels) {
-    core::KappaResult k;
-    for (const auto& l : a.grid.labels)
-      if (l.label == e.label) k = l.kappa;
-    row(e, k);
-  }
+  for (const auto& e : a.events.labels) row(e, a.grid.kappaOf(e.label));
   row(a.events.overall, a.grid.overall);
   return table;
 }

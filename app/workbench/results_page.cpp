@@ -375,12 +375,7 @@ void ResultsPage::recomputeAgreement() {
            {QString::fromStdString(e.label), kappaText(k), QString::number(e.eventsA), QString::number(e.eventsB),
             QString::number(e.matched), number(e.precision, 3), number(e.recall, 3), number(e.f1, 3)});
   };
-  for (const auto& e : a.events.labels) {
-    core::KappaResult k;
-    for (const auto& l : a.grid.labels)
-      if (l.label == e.label) k = l.kappa;
-    addRow(e, k);
-  }
+  for (const auto& e : a.events.labels) addRow(e, a.grid.kappaOf(e.label));
   addRow(a.events.overall, a.grid.overall);
   const int n = static_cast<int>(a.grid.categories.size());
   confusion_->setRowCount(n);
@@ -424,19 +419,13 @@ QStringList ResultsPage::exportTables(const QString& path) const {
 QStringList ResultsPage::exportPlots(const QString& directory) const {
   if (!QDir().mkpath(directory)) throw std::runtime_error("cannot create folder " + directory.toStdString());
   QStringList written;
-  auto save = [&](QCustomPlot* plot, const QString& name) {
-    for (const char* suffix : {".png", ".pdf"}) {
-      const QString path = QDir(directory).filePath(name + QLatin1String(suffix));
-      savePlot(*plot, path);
-      written << path;
-    }
-  };
   if (report_) {
-    save(successPlot_, QStringLiteral("success"));
-    save(timePlots_[0], QStringLiteral("learning-time-peekaboo"));
-    save(timePlots_[1], QStringLiteral("learning-time-drumming"));
+    written << savePlotAsPngAndPdf(*successPlot_, directory, QStringLiteral("success"));
+    written << savePlotAsPngAndPdf(*timePlots_[0], directory, QStringLiteral("learning-time-peekaboo"));
+    written << savePlotAsPngAndPdf(*timePlots_[1], directory, QStringLiteral("learning-time-drumming"));
   }
-  if (agreement_) save(agreementPlot_, QStringLiteral("agreement-trial-%1").arg(agreement_->trialId));
+  if (agreement_)
+    written << savePlotAsPngAndPdf(*agreementPlot_, directory, QStringLiteral("agreement-trial-%1").arg(agreement_->trialId));
   return written;
 }
 

@@ -97,6 +97,12 @@ KappaResult cohensKappa(const std::vector<std::vector<int64_t>>& confusion) {
   return r;
 }
 
+KappaResult GridAgreement::kappaOf(const std::string& label) const {
+  for (const LabelKappa& k : labels)
+    if (k.label == label) return k.kappa;
+  return {};
+}
+
 GridAgreement gridAgreement(const std::vector<LabelledInterval>& a, const std::vector<LabelledInterval>& b,
                             int64_t grid_ms, int64_t span_ms) {
   if (grid_ms <= 0) throw std::invalid_argument("agreement: the grid width must be > 0 ms");

@@ -53,6 +53,9 @@ struct GridAgreement {
   std::vector<std::vector<int64_t>> confusion;  ///< [category of A][category of B], cell counts
   KappaResult overall;
   std::vector<LabelKappa> labels;  ///< per label of either coding, sorted by label
+
+  /// The kappa of `label`; an empty result (kappa nullopt, no cells) for a label neither coded.
+  KappaResult kappaOf(const std::string& label) const;
 };
 
 inline constexpr const char* kNoLabelCategory = "(none)";
