@@ -116,8 +116,10 @@ struct AnnotationRow {
   std::string label;
   int64_t start_ms = 0;
   int64_t end_ms = 0;
-  std::string source = "manual";      ///< manual, proposed, imported
+  std::string source = "manual";      ///< manual, proposed, proposed-accepted, imported
   std::string createdAt, modifiedAt;  ///< ISO 8601 UTC (filled in by the DAO when empty)
+  std::string comment;                ///< free text
+  std::optional<int64_t> importId;    ///< the annotation_import it came from, if imported from a file
 };
 
 /// JSON object text {"home": n, "hide-face": n, ...} with every action's count.

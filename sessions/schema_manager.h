@@ -9,7 +9,7 @@ namespace eiha::sessions {
 
 /// The schema version this code reads and writes. Migrations 1..kSchemaVersion
 /// live in resources/migrations/NNNN_name.sql (":/eiha/migrations/...").
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 
 /// One numbered schema migration: the SQL script that takes the database from
 /// version `version - 1` to `version`.

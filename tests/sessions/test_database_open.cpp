@@ -50,6 +50,7 @@ TEST(SchemaManagerTest, BuiltInMigrationsReachTheCodesVersion) {
   ASSERT_EQ(static_cast<int>(migrations.size()), kSchemaVersion);
   EXPECT_EQ(migrations.front().version, 1);
   EXPECT_EQ(migrations.front().name, "initial");
+  EXPECT_EQ(migrations.at(1).name, "coding");
 }
 
 TEST_F(DatabaseOpenTest, NewFileIsCreatedOwnerOnlyWithWalAndForeignKeys) {
@@ -105,7 +106,9 @@ TEST_F(DatabaseOpenTest, OlderSchemaIsUpgradedKeepingData) {
   EXPECT_EQ(scalar(db, "PRAGMA user_version").toInt(), kSchemaVersion + 1);
   EXPECT_EQ(scalar(db, "SELECT study FROM trial").toString(), "kept");
   EXPECT_EQ(scalar(db, "SELECT count(*) FROM pragma_table_info('trial') WHERE name = 'room'").toInt(), 1);
-  EXPECT_EQ(scalar(db, "SELECT name FROM schema_migration WHERE version = 2").toString(), "extra");
+  EXPECT_EQ(
+      scalar(db, "SELECT name FROM schema_migration WHERE version = " + std::to_string(kSchemaVersion + 1)).toString(),
+      "extra");
 }
 
 TEST_F(DatabaseOpenTest, NewerSchemaIsRefusedAndNotTouched) {
@@ -148,7 +151,8 @@ TEST_F(DatabaseOpenTest, MigrationFailingHalfwayLeavesTheFileAsItWas) {
     const OpenResult result = db.open(file, options);
     EXPECT_EQ(result.outcome, SchemaOutcome::Failed);
     EXPECT_FALSE(result.ok());
-    EXPECT_NE(result.message.find("migration 2 (broken)"), std::string::npos) << result.message;
+    EXPECT_NE(result.message.find("migration " + std::to_string(kSchemaVersion + 1) + " (broken)"), std::string::npos)
+        << result.message;
     EXPECT_NE(result.message.find("statement 3"), std::string::npos) << result.message;
     EXPECT_NE(result.message.find("no_such_table"), std::string::npos) << result.message;
   }
@@ -216,4 +220,121 @@ TEST_F(DatabaseOpenTest, CorruptPagesAreDetectedAndLeftUntouched) {
   EXPECT_EQ(result.outcome, SchemaOutcome::Failed);
   EXPECT_NE(result.message.find("corrupt"), std::string::npos) << result.message;
   EXPECT_EQ(readFileBytes(file), bytes);
+}
+
+// Migration 2 (coding): outcomes on real version-1 files.
+
+namespace {
+
+/// Only the initial migration, to write a file as the version-1 program did.
+StoreOptions versionOne() {
+  StoreOptions options;
+  options.migrations = {SchemaManager::builtInMigrations().front()};
+  return options;
+}
+
+/// A version-1 file with one trial and two annotations as that schema stored them.
+void writeVersionOneFile(const std::string& file) {
+  Database db;
+  ASSERT_TRUE(db.open(file, versionOne()).ok());
+  ASSERT_EQ(scalar(db, "PRAGMA user_version").toInt(), 1);
+  QSqlQuery q(db.connection());
+  ASSERT_TRUE(q.exec("INSERT INTO trial(id, study, started_at) VALUES (4, 'pilot', '2026-01-01T00:00:00.000Z')"));
+  ASSERT_TRUE(
+      q.exec("INSERT INTO annotation(id, trial_id, coder, tier, label, start_ms, end_ms, source, created_at, "
+             "modified_at) VALUES (7, 4, 'anna', 'turns', 'robot peek-a-boo turn', 1200, 3400, 'manual', "
+             "'2026-01-02T10:00:00.000Z', '2026-01-02T10:05:00.000Z'), (9, 4, 'ben', 'notes', 'odd', 50, 50, "
+             "'imported', '2026-01-03T10:00:00.000Z', '2026-01-03T10:00:00.000Z')"));
+}
+
+}  // namespace
+
+TEST_F(DatabaseOpenTest, CodingMigrationUpgradesAVersionOneFileKeepingItsAnnotations) {
+  const std::string file = path("study.sqlite");
+  writeVersionOneFile(file);
+  Database db;
+  const OpenResult result = db.open(file);
+  ASSERT_EQ(result.outcome, SchemaOutcome::Upgraded) << result.message;
+  EXPECT_EQ(result.fromVersion, 1);
+  EXPECT_EQ(result.toVersion, 2);
+  EXPECT_EQ(scalar(db, "SELECT name FROM schema_migration WHERE version = 2").toString(), "coding");
+  // Every column of both rows as written by the version-1 schema, the new ones at their defaults.
+  EXPECT_EQ(scalar(db,
+                   "SELECT group_concat(id || '|' || trial_id || '|' || coder || '|' || tier || '|' || label || '|' "
+                   "|| start_ms || '|' || end_ms || '|' || source || '|' || created_at || '|' || modified_at || '|' "
+                   "|| comment || '|' || coalesce(import_id, 'null'), ';') FROM (SELECT * FROM annotation ORDER BY id)")
+                .toString()
+                .toStdString(),
+            "7|4|anna|turns|robot peek-a-boo turn|1200|3400|manual|2026-01-02T10:00:00.000Z|2026-01-02T10:05:00.000Z||"
+            "null;9|4|ben|notes|odd|50|50|imported|2026-01-03T10:00:00.000Z|2026-01-03T10:00:00.000Z||null");
+  for (const char* table : {"coding_code", "coder", "video_link", "annotation_import"})
+    EXPECT_EQ(scalar(db, std::string("SELECT count(*) FROM sqlite_master WHERE type='table' AND name='") + table + "'")
+                  .toInt(),
+              1)
+        << table;
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM sqlite_master WHERE name = 'annotation_v2'").toInt(), 0);
+  // The new source is accepted, an unknown one still refused, and ids continue after the kept rows.
+  QSqlQuery q(db.connection());
+  EXPECT_TRUE(
+      q.exec("INSERT INTO annotation(trial_id, tier, label, start_ms, end_ms, source, created_at, modified_at) "
+             "VALUES (4, 't', 'l', 0, 1, 'proposed-accepted', 'x', 'x')"));
+  EXPECT_EQ(q.lastInsertId().toLongLong(), 10);
+  EXPECT_FALSE(
+      q.exec("INSERT INTO annotation(trial_id, tier, label, start_ms, end_ms, source, created_at, modified_at) "
+             "VALUES (4, 't', 'l', 0, 1, 'guessed', 'x', 'x')"));
+  // Deleting the trial still removes its annotations (the rebuilt table kept its foreign key).
+  ASSERT_TRUE(q.exec("DELETE FROM trial WHERE id = 4"));
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM annotation").toInt(), 0);
+  EXPECT_EQ(db.integrityCheck(), "ok");
+}
+
+TEST_F(DatabaseOpenTest, CodingMigrationCreatesTheCodingTablesInAnEmptyFile) {
+  Database db;
+  const OpenResult result = db.open(path("new.sqlite"));
+  ASSERT_EQ(result.outcome, SchemaOutcome::Created) << result.message;
+  EXPECT_EQ(result.toVersion, 2);
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM schema_migration").toInt(), 2);
+  EXPECT_EQ(
+      scalar(db, "SELECT count(*) FROM pragma_table_info('annotation') WHERE name IN ('comment', 'import_id')").toInt(),
+      2);
+  // The CHECKs of coding_code: a colour must be #rrggbb, a kind state or point, keys unique per study.
+  auto insertCode = [&](const std::string& values) {
+    return QSqlQuery(db.connection())
+        .exec(
+            QString::fromStdString("INSERT INTO coding_code(study, key, name, colour, kind) VALUES (" + values + ")"));
+  };
+  EXPECT_TRUE(insertCode("'s', 'P', 'a', '#00aaFF', 'state'"));
+  EXPECT_FALSE(insertCode("'s', 'Q', 'b', 'red', 'state'"));
+  EXPECT_FALSE(insertCode("'s', 'Q', 'b', '#000000', 'x'"));
+  EXPECT_FALSE(insertCode("'s', 'P', 'b', '#000000', 'point'"));
+  EXPECT_TRUE(insertCode("'t', 'P', 'a', '#000000', 'point'"));
+  EXPECT_TRUE(insertCode("'s', '', 'c', '#000000', 'point'"));
+  EXPECT_TRUE(insertCode("'s', '', 'd', '#000000', 'point'"));
+}
+
+TEST_F(DatabaseOpenTest, CodingMigrationFailingIsRolledBackLeavingTheVersionOneFile) {
+  const std::string file = path("study.sqlite");
+  writeVersionOneFile(file);
+  {
+    // A table of the same name as one migration 2 creates third: its first two statements succeed, then it fails.
+    Database db;
+    ASSERT_TRUE(db.open(file, versionOne()).ok());
+    ASSERT_TRUE(QSqlQuery(db.connection()).exec("CREATE TABLE coder(x INTEGER)"));
+  }
+  const std::string bytesBefore = readFileBytes(file);
+  {
+    Database db;
+    const OpenResult result = db.open(file);
+    EXPECT_EQ(result.outcome, SchemaOutcome::Failed);
+    EXPECT_NE(result.message.find("migration 2 (coding)"), std::string::npos) << result.message;
+    EXPECT_NE(result.message.find("statement 3"), std::string::npos) << result.message;
+  }
+  EXPECT_EQ(readFileBytes(file), bytesBefore);
+  Database db;
+  ASSERT_TRUE(db.open(file, versionOne()).ok());
+  EXPECT_EQ(scalar(db, "PRAGMA user_version").toInt(), 1);
+  EXPECT_EQ(
+      scalar(db, "SELECT count(*) FROM sqlite_master WHERE name IN ('coding_code', 'coding_code_by_key')").toInt(), 0);
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM pragma_table_info('annotation') WHERE name = 'comment'").toInt(), 0);
+  EXPECT_EQ(scalar(db, "SELECT group_concat(id) FROM (SELECT id FROM annotation ORDER BY id)").toString(), "7,9");
 }
