@@ -1,7 +1,6 @@
 #include "sessions/boris_export.h"
 
 #include <QDateTime>
-#include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -12,123 +11,135 @@
 #include <stdexcept>
 
 #include "sessions/annotation_dao.h"
+#include "sessions/coding_dao.h"
 #include "sessions/event_dao.h"
 #include "sessions/frame_dao.h"
-#include "sessions/media_dao.h"
 #include "sessions/sql_util.h"
 #include "sessions/trial_dao.h"
+#include "sessions/trial_tracks.h"
 
 namespace eiha::sessions {
+namespace {
 
-int64_t BorisExport::exportTrial(int64_t trialId, const std::string& path) {
+/// One row of a BORIS observation's events.
+struct BorisEvent {
+  int64_t t_ms;
+  std::string subject, code, comment;
+};
+
+/// An ethogram entry.
+struct Behaviour {
+  std::string code, type, key, colour;
+};
+
+void addBehaviour(std::vector<Behaviour>& behaviours, Behaviour b) {
+  for (const Behaviour& known : behaviours)
+    if (known.code == b.code) return;
+  behaviours.push_back(std::move(b));
+}
+
+}  // namespace
+
+ExportResult BorisExport::exportTrial(int64_t trialId, const std::string& path, const ExportOptions& options) {
   const TrialRow trial = TrialDao(db_.connection()).get(trialId);
   const auto frames = FrameDao(db_.connection()).frames(trialId);
   const auto events = EventDao(db_.connection()).events(trialId);
-  const auto annotations = AnnotationDao(db_.connection()).annotations(trialId);
-  MediaDao mediaDao(db_.connection());
-  std::vector<MediaRow> videos;
-  for (const MediaRow& m : mediaDao.media(trialId))
-    if (m.kind != "audio") videos.push_back(m);
-  std::vector<int64_t> frameTimes = videos.empty() ? std::vector<int64_t>{} : mediaDao.frameTimes(videos.front().id);
+  const auto annotations = AnnotationDao(db_.connection()).annotationsByTime(trialId, std::nullopt);
+  std::vector<TrialVideo> videos = trialVideos(db_, trialId);
+  if (videos.size() > 8) videos.resize(8);  // BORIS has 8 players
+  ExportResult result;
+  const std::vector<int64_t> frameTimes = videos.empty() ? std::vector<int64_t>{} : videos.front().frameTimes;
   auto frameIndex = [&](int64_t t_ms) -> QJsonValue {
     if (frameTimes.empty()) return QString("NA");
     auto it = std::upper_bound(frameTimes.begin(), frameTimes.end(), t_ms);
     return static_cast<qint64>(it == frameTimes.begin() ? 0 : (it - frameTimes.begin()) - 1);
   };
 
-  struct Coded {
-    int64_t t_ms;
-    std::string subject, code;
-  };
-  std::vector<Coded> coded;
-  std::map<std::string, std::string> behaviours;  // code -> type
-  // Robot actions: a state event starts and stops at the edges of each run.
-  for (size_t i = 0; i < frames.size();) {
-    size_t j = i;
-    while (j < frames.size() && frames[j].action == frames[i].action) ++j;
-    const int64_t end = j < frames.size() ? frames[j].t_ms : frames[j - 1].t_ms + 100;
-    coded.push_back({frames[i].t_ms, "robot", frames[i].action});
-    coded.push_back({end, "robot", frames[i].action});
-    behaviours[frames[i].action] = "State event";
-    i = j;
-  }
-  std::optional<int64_t> lostAt;
-  int64_t lastTime = frames.empty() ? 0 : frames.back().t_ms + 100;
-  for (const EventRow& e : events) {
-    lastTime = std::max(lastTime, e.t_ms);
-    if (e.kind == "face_lost" && !lostAt) {
-      lostAt = e.t_ms;
-      coded.push_back({e.t_ms, "partner", "face-hidden"});
-      behaviours["face-hidden"] = "State event";
-    } else if (e.kind == "face_found" && lostAt) {
-      coded.push_back({e.t_ms, "partner", "face-hidden"});
-      lostAt.reset();
-    } else if (e.kind == "beat") {
-      coded.push_back({e.t_ms, "partner", "beat"});
-      behaviours["beat"] = "Point event";
-    }
-  }
-  if (lostAt) coded.push_back({lastTime, "partner", "face-hidden"});
+  std::vector<Behaviour> behaviours;
+  for (const Code& c : CodingDao(db_).codes(trial.study))
+    addBehaviour(behaviours, {c.name, c.kind == CodeKind::Point ? "Point event" : "State event", c.key, c.colour});
+  std::vector<BorisEvent> coded;
   std::vector<std::string> coders;
   for (const AnnotationRow& a : annotations) {
-    const std::string code = a.tier + ":" + a.label;
     const std::string subject = a.coder.empty() ? "coder" : a.coder;
-    coded.push_back({a.start_ms, subject, code});
-    coded.push_back({std::max(a.end_ms, a.start_ms + 1), subject, code});
-    behaviours[code] = "State event";
+    const bool point = a.end_ms == a.start_ms;
+    addBehaviour(behaviours, {a.label, point ? "Point event" : "State event", "", ""});
+    coded.push_back({a.start_ms, subject, a.label, a.comment});
+    if (!point) coded.push_back({a.end_ms, subject, a.label, ""});
     if (std::find(coders.begin(), coders.end(), subject) == coders.end()) coders.push_back(subject);
+    ++result.written;
   }
-  std::stable_sort(coded.begin(), coded.end(), [](const Coded& a, const Coded& b) { return a.t_ms < b.t_ms; });
+  if (options.progress) options.progress(0, result.written);
+  // The log: actions as state events of the robot, face hidden and beats of the partner.
+  for (const TrackInterval& run : actionRuns(frames)) {
+    coded.push_back({run.start_ms, kRobotSubject, run.label, ""});
+    coded.push_back({run.end_ms, kRobotSubject, run.label, ""});
+    addBehaviour(behaviours, {run.label, "State event", "", ""});
+  }
+  for (const TrackInterval& h : faceHiddenIntervals(events, recordEnd_ms(frames, events))) {
+    coded.push_back({h.start_ms, kPartnerSubject, "face-hidden", ""});
+    coded.push_back({h.end_ms, kPartnerSubject, "face-hidden", ""});
+    addBehaviour(behaviours, {"face-hidden", "State event", "", ""});
+  }
+  for (const EventRow& e : events)
+    if (e.kind == "beat") {
+      coded.push_back({e.t_ms, kPartnerSubject, "beat", ""});
+      addBehaviour(behaviours, {"beat", "Point event", "", ""});
+    }
+  std::stable_sort(coded.begin(), coded.end(),
+                   [](const BorisEvent& a, const BorisEvent& b) { return a.t_ms < b.t_ms; });
 
   QJsonObject behaviorsConf;
   int index = 0;
-  for (const auto& [code, type] : behaviours) {
-    QJsonObject b{{"type", qs(type)}, {"key", ""},       {"code", qs(code)}, {"description", ""}, {"color", ""},
-                  {"category", ""},   {"modifiers", ""}, {"excluded", ""},   {"coding map", ""}};
-    behaviorsConf[QString::number(index++)] = b;
-  }
+  for (const Behaviour& b : behaviours)
+    behaviorsConf[QString::number(index++)] = QJsonObject{
+        {"type", qs(b.type)}, {"key", qs(b.key)}, {"code", qs(b.code)}, {"description", ""}, {"color", qs(b.colour)},
+        {"category", ""},     {"modifiers", ""},  {"excluded", ""},     {"coding map", ""}};
   QJsonObject subjectsConf;
   index = 0;
-  std::vector<std::string> subjects = {"robot", "partner"};
+  std::vector<std::string> subjects = {kRobotSubject, kPartnerSubject};
   subjects.insert(subjects.end(), coders.begin(), coders.end());
   for (const std::string& s : subjects)
     subjectsConf[QString::number(index++)] = QJsonObject{{"key", ""}, {"name", qs(s)}, {"description", ""}};
 
   QJsonArray eventArray;
-  for (const Coded& c : coded)
-    eventArray.append(QJsonArray{c.t_ms / 1000.0, qs(c.subject), qs(c.code), "", "", frameIndex(c.t_ms)});
+  for (const BorisEvent& c : coded)
+    eventArray.append(QJsonArray{c.t_ms / 1000.0, qs(c.subject), qs(c.code), "", qs(c.comment), frameIndex(c.t_ms)});
 
-  const QString databaseFolder = QFileInfo(db_.connection().databaseName()).absolutePath();
   QJsonObject files;
   for (int player = 1; player <= 8; ++player) files[QString::number(player)] = QJsonArray();
-  QJsonObject length, fps, hasVideo, hasAudio;
-  if (!videos.empty()) {
-    const QString absolute = QDir(databaseFolder).absoluteFilePath(qs(videos.front().path));
-    files["1"] = QJsonArray{absolute};
-    const double duration_s = frameTimes.empty() ? 0.0 : (frameTimes.back() - frameTimes.front()) / 1000.0;
-    length[absolute] = duration_s;
-    fps[absolute] = videos.front().nominalFps.value_or(10.0);
-    hasVideo[absolute] = true;
-    hasAudio[absolute] = false;
+  QJsonObject length, fps, hasVideo, hasAudio, offsets;
+  for (size_t i = 0; i < videos.size(); ++i) {
+    const TrialVideo& v = videos[i];
+    const std::string placed = placeMedia(v, path, options, result.warnings);
+    result.mediaFiles.push_back(placed);
+    // BORIS finds a bare file name in the project's folder; elsewhere it needs the full path.
+    const QString named = options.withMedia ? QFileInfo(qs(placed)).fileName() : qs(placed);
+    const QString player = QString::number(i + 1);
+    files[player] = QJsonArray{named};
+    length[named] = v.duration_ms / 1000.0;
+    fps[named] = v.fps.value_or(10.0);
+    hasVideo[named] = true;
+    hasAudio[named] = false;
+    offsets[player] = (v.offset_ms - videos.front().offset_ms) / 1000.0;
   }
-  const double offset_s = frameTimes.empty() ? 0.0 : frameTimes.front() / 1000.0;
-  QJsonObject observation{{"file", files},
-                          {"type", "MEDIA"},
-                          {"date", qs(trial.startedAt)},
-                          {"description", qs("EIHA trial " + std::to_string(trialId) + ", study " + trial.study +
-                                             ", participant " + trial.participant + ", condition " + trial.condition)},
-                          {"time offset", offset_s},
-                          {"events", eventArray},
-                          {"observation time interval", QJsonArray{0, 0}},
-                          {"independent_variables", QJsonObject{}},
-                          {"visualize_spectrogram", false},
-                          {"visualize_waveform", false},
-                          {"close_behaviors_between_videos", false},
-                          {"media_info", QJsonObject{{"length", length},
-                                                     {"fps", fps},
-                                                     {"hasVideo", hasVideo},
-                                                     {"hasAudio", hasAudio},
-                                                     {"offset", QJsonObject{{"1", 0.0}}}}}};
+  const double offset_s = videos.empty() ? 0.0 : videos.front().offset_ms / 1000.0;
+  QJsonObject observation{
+      {"file", files},
+      {"type", videos.empty() ? "LIVE" : "MEDIA"},
+      {"date", qs(trial.startedAt)},
+      {"description", qs("EIHA trial " + std::to_string(trialId) + ", study " + trial.study + ", participant " +
+                         trial.participant + ", condition " + trial.condition)},
+      {"time offset", offset_s},
+      {"events", eventArray},
+      {"observation time interval", QJsonArray{0, 0}},
+      {"independent_variables", QJsonObject{}},
+      {"visualize_spectrogram", false},
+      {"visualize_waveform", false},
+      {"close_behaviors_between_videos", false},
+      {"media_info",
+       QJsonObject{
+           {"length", length}, {"fps", fps}, {"hasVideo", hasVideo}, {"hasAudio", hasAudio}, {"offset", offsets}}}};
   QJsonObject project{{"time_format", "hh:mm:ss"},
                       {"project_date", QDateTime::currentDateTime().toString(Qt::ISODate)},
                       {"project_name", qs(trial.study.empty() ? "EIHA trials" : trial.study)},
@@ -147,7 +158,8 @@ int64_t BorisExport::exportTrial(int64_t trialId, const std::string& path) {
     throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
   file.write(QJsonDocument(project).toJson(QJsonDocument::Indented));
   if (!file.commit()) throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
-  return static_cast<int64_t>(coded.size());
+  if (options.progress) options.progress(result.written, result.written);
+  return result;
 }
 
 }  // namespace eiha::sessions

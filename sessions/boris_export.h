@@ -4,22 +4,38 @@
 #include <string>
 
 #include "sessions/database.h"
+#include "sessions/interchange.h"
 
 namespace eiha::sessions {
 
 /// Writes a BORIS project (.boris, JSON, project_format_version 7.0) with the
-/// trial as one media observation: its recorded video, and as coded events the
-/// robot's actions (state events of subject "robot"), the partner's face hidden
-/// intervals (state event) and beats (point events) of subject "partner", and
-/// every annotation (state event "tier:label" of subject = coder). Times in s on
-/// the trial clock; frame_index from the video's media_frame times. BORIS
-/// cannot import events coded elsewhere, so this lets a lab continue coding there.
+/// trial as one observation, ready to code in BORIS. The GUI's entry point for
+/// Trial > Export (BORIS).
+///  - Media: the trial's recorded and linked videos, one per player (up to 8):
+///    by absolute path, or with ExportOptions::withMedia copied beside the project
+///    and named by file name (BORIS looks for media in the project's folder).
+///    "time offset" is the first video's trial time at its time 0, so BORIS shows
+///    trial times; the other players' "offset" is their start relative to player 1.
+///    A trial without video becomes a LIVE observation (BORIS refuses a MEDIA
+///    observation without media).
+///  - Ethogram: the study's coding scheme (key, colour, state / point), then the
+///    labels of coded events not in it, then the log's codes.
+///  - Events: the robot's actions (state events of subject "robot", actionRuns),
+///    the partner's face hidden intervals (state event "face-hidden") and beats
+///    (point events) of subject "partner", and every coded event: subject = its
+///    coder, behaviour = its label, comment = its comment; a point event once, a
+///    state event as its start and stop. Times in s on the trial clock;
+///    frame_index from the first video's media_frame times.
 /// Database's thread only.
 class BorisExport {
  public:
   explicit BorisExport(Database& db) : db_(db) {}
-  /// Returns the number of coded events written.
-  int64_t exportTrial(int64_t trialId, const std::string& path);
+  /// result.written = coded events written (log events not counted); progress counts them.
+  /// Throws std::runtime_error naming the file.
+  ExportResult exportTrial(int64_t trialId, const std::string& path, const ExportOptions& options = {});
+
+  static constexpr const char* kRobotSubject = "robot";
+  static constexpr const char* kPartnerSubject = "partner";
 
  private:
   Database& db_;

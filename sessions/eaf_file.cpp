@@ -15,11 +15,13 @@
 #include <tuple>
 
 #include "sessions/annotation_dao.h"
+#include "sessions/annotation_import.h"
 #include "sessions/event_dao.h"
 #include "sessions/frame_dao.h"
 #include "sessions/media_dao.h"
 #include "sessions/sql_util.h"
 #include "sessions/trial_dao.h"
+#include "sessions/trial_tracks.h"
 
 namespace eiha::sessions {
 namespace {
@@ -38,58 +40,54 @@ struct EafTier {
 
 }  // namespace
 
-int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
+ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, const ExportOptions& options) {
   const TrialRow trial = TrialDao(db_.connection()).get(trialId);
   const std::vector<FrameRow> frames = FrameDao(db_.connection()).frames(trialId);
   const std::vector<EventRow> events = EventDao(db_.connection()).events(trialId);
-  const std::vector<MediaRow> media = MediaDao(db_.connection()).media(trialId);
+  const std::vector<TrialVideo> videos = trialVideos(db_, trialId);
   const std::vector<AnnotationRow> annotations = AnnotationDao(db_.connection()).annotations(trialId);
-  const int64_t step_ms = 100;
-  int64_t pointDuration_ms = step_ms;
-  for (const MediaRow& m : media)
-    if (m.nominalFps && *m.nominalFps > 0) pointDuration_ms = std::max<int64_t>(1, int64_t(1000.0 / *m.nominalFps));
-  int64_t trialEnd_ms = frames.empty() ? 0 : frames.back().t_ms + step_ms;
-  for (const EventRow& e : events) trialEnd_ms = std::max(trialEnd_ms, e.t_ms);
+  ExportResult result;
+  int64_t pointDuration_ms = 100;  // one 10 Hz step, or one video frame
+  for (const TrialVideo& v : videos)
+    if (v.fps && *v.fps > 0) pointDuration_ms = std::max<int64_t>(1, int64_t(1000.0 / *v.fps));
+  const int64_t trialEnd_ms = recordEnd_ms(frames, events);
 
   std::vector<EafTier> tiers;
   EafTier actions{"robot actions", kLogType, "", {}};
-  for (size_t i = 0; i < frames.size();) {
-    size_t j = i;
-    while (j < frames.size() && frames[j].action == frames[i].action) ++j;
-    const int64_t end = j < frames.size() ? frames[j].t_ms : frames[j - 1].t_ms + step_ms;
-    actions.intervals.push_back({frames[i].t_ms, std::max(end, frames[i].t_ms + 1), frames[i].action});
-    i = j;
-  }
+  for (const TrackInterval& run : actionRuns(frames))
+    actions.intervals.push_back({run.start_ms, run.end_ms, run.label});
   tiers.push_back(std::move(actions));
   EafTier hidden{"partner face hidden", kLogType, "", {}};
-  std::optional<int64_t> lostAt;
-  EafTier beats{"beats", kLogType, "", {}};
-  for (const EventRow& e : events) {
-    if (e.kind == "face_lost" && !lostAt) lostAt = e.t_ms;
-    if (e.kind == "face_found" && lostAt) {
-      hidden.intervals.push_back({*lostAt, std::max(e.t_ms, *lostAt + 1), "face hidden"});
-      lostAt.reset();
-    }
-    if (e.kind == "beat") beats.intervals.push_back({e.t_ms, e.t_ms + pointDuration_ms, "beat"});
-  }
-  if (lostAt) hidden.intervals.push_back({*lostAt, std::max(trialEnd_ms, *lostAt + 1), "face hidden"});
+  for (const TrackInterval& h : faceHiddenIntervals(events, trialEnd_ms))
+    hidden.intervals.push_back({h.start_ms, h.end_ms, h.label});
   tiers.push_back(std::move(hidden));
+  EafTier beats{"beats", kLogType, "", {}};
+  for (const EventRow& e : events)
+    if (e.kind == "beat") beats.intervals.push_back({e.t_ms, e.t_ms + pointDuration_ms, "beat"});
   tiers.push_back(std::move(beats));
+  const size_t firstCoderTier = tiers.size();
   std::map<std::tuple<std::string, std::string, bool>, size_t> coderTiers;
-  int64_t annotationCount = 0;
   for (const AnnotationRow& a : annotations) {
     const bool proposed = a.source == "proposed";
     auto key = std::make_tuple(a.tier, a.coder, proposed);
     auto found = coderTiers.find(key);
     if (found == coderTiers.end()) {
       std::string id = a.tier + (a.coder.empty() ? "" : "@" + a.coder) + (proposed ? kProposedSuffix : "");
-      tiers.push_back({id, proposed ? kProposedType : kDefaultType, a.coder, {}});
+      tiers.push_back({id, proposed ? kProposedType : kPointType, a.coder, {}});
       found = coderTiers.emplace(key, tiers.size() - 1).first;
     }
-    // ELAN refuses zero-length annotations: give them one millisecond.
-    tiers[found->second].intervals.push_back({a.start_ms, std::max(a.end_ms, a.start_ms + 1), a.label});
-    ++annotationCount;
+    EafTier& tier = tiers[found->second];
+    // A tier of instants only (point events) is written as one-frame annotations
+    // (ELAN refuses zero-length ones) of type "eiha-point" and read back as instants.
+    if (a.end_ms > a.start_ms && tier.type == kPointType) tier.type = kDefaultType;
+    tier.intervals.push_back({a.start_ms, a.end_ms, a.label});
+    ++result.written;
   }
+  for (size_t t = firstCoderTier; t < tiers.size(); ++t)
+    for (EafInterval& interval : tiers[t].intervals)
+      interval.end_ms =
+          std::max(interval.end_ms, interval.start_ms + (tiers[t].type == kPointType ? pointDuration_ms : int64_t(1)));
+  if (options.progress) options.progress(0, result.written);
 
   QSaveFile file(QString::fromStdString(path));
   if (!file.open(QIODevice::WriteOnly))
@@ -109,15 +107,20 @@ int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
   xml.writeStartElement("HEADER");
   xml.writeAttribute("MEDIA_FILE", "");
   xml.writeAttribute("TIME_UNITS", "milliseconds");
-  const QString databaseFolder = QFileInfo(db_.connection().databaseName()).absolutePath();
   const QDir eafFolder = QFileInfo(QString::fromStdString(path)).absoluteDir();
-  for (const MediaRow& m : media) {
-    if (m.kind == "audio") continue;
-    const QString absolute = QDir(databaseFolder).absoluteFilePath(QString::fromStdString(m.path));
+  for (const TrialVideo& v : videos) {
+    const QString absolute = qs(placeMedia(v, path, options, result.warnings));
+    result.mediaFiles.push_back(absolute.toStdString());
     xml.writeStartElement("MEDIA_DESCRIPTOR");
     xml.writeAttribute("MEDIA_URL", QUrl::fromLocalFile(absolute).toString());
     xml.writeAttribute("MIME_TYPE", "video/*");
-    xml.writeAttribute("RELATIVE_MEDIA_URL", "./" + eafFolder.relativeFilePath(absolute));
+    const QString relative = eafFolder.relativeFilePath(absolute);
+    xml.writeAttribute("RELATIVE_MEDIA_URL", relative.startsWith("../") ? relative : "./" + relative);
+    // TIME_ORIGIN: the media time (ms) at annotation time 0 (= trial start).
+    if (v.offset_ms < 0) xml.writeAttribute("TIME_ORIGIN", QString::number(-v.offset_ms));
+    if (v.offset_ms > 0)
+      result.warnings.push_back(absolute.toStdString() + " starts " + std::to_string(v.offset_ms) +
+                                " ms after the trial; ELAN cannot delay a video, so it plays that much early");
     xml.writeEndElement();
   }
   auto property = [&](const QString& name, const QString& value) {
@@ -167,7 +170,7 @@ int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
     }
     xml.writeEndElement();
   }
-  for (const char* type : {kDefaultType, kLogType, kProposedType}) {
+  for (const char* type : {kDefaultType, kLogType, kProposedType, kPointType}) {
     xml.writeStartElement("LINGUISTIC_TYPE");
     xml.writeAttribute("GRAPHIC_REFERENCES", "false");
     xml.writeAttribute("LINGUISTIC_TYPE_ID", type);
@@ -191,19 +194,17 @@ int64_t EafFile::exportTrial(int64_t trialId, const std::string& path) {
   xml.writeEndDocument();
   if (xml.hasError() || !file.commit())
     throw std::runtime_error("cannot write " + path + ": " + file.errorString().toStdString());
-  return annotationCount;
+  if (options.progress) options.progress(result.written, result.written);
+  return result;
 }
 
 std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeLogTiers) {
   QFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::ReadOnly))
-    throw std::runtime_error("cannot read " + path + ": " + file.errorString().toStdString());
+  if (!file.open(QIODevice::ReadOnly)) throw ImportError(path, 0, "cannot read: " + file.errorString().toStdString());
   if (file.peek(16) == QByteArray("SQLite format 3\0", 16))
-    throw std::runtime_error(path + " is an SQLite database, not an ELAN .eaf file");
+    throw ImportError(path, 0, "this is an SQLite database, not an ELAN .eaf file");
   QXmlStreamReader xml(&file);
-  auto fail = [&](const std::string& message) -> std::runtime_error {
-    return std::runtime_error(path + ":" + std::to_string(xml.lineNumber()) + ": " + message);
-  };
+  auto fail = [&](const std::string& message) { return ImportError(path, int(xml.lineNumber()), message); };
   std::map<std::string, std::optional<int64_t>> timeSlots;
   struct Pending {
     std::string tierId, type, annotator, id, ref1, ref2, parentRef, label;
@@ -272,17 +273,18 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
     }
   }
   if (xml.hasError()) throw fail("malformed XML: " + xml.errorString().toStdString());
-  if (!sawRoot) throw std::runtime_error(path + " is not an ELAN .eaf file (no XML root element)");
+  if (!sawRoot) throw ImportError(path, 0, "not an ELAN .eaf file (no XML root element)");
 
   std::map<std::string, std::pair<int64_t, int64_t>> times;
   auto slotTime = [&](const Pending& p, const std::string& ref) {
     auto it = timeSlots.find(ref);
     if (it == timeSlots.end())
-      throw std::runtime_error(path + ":" + std::to_string(p.line) + ": annotation " + p.id + " refers to time slot '" +
-                               ref + "' that <TIME_ORDER> does not define");
+      throw ImportError(path, int(p.line),
+                        "annotation " + p.id + " refers to time slot '" + ref + "' that <TIME_ORDER> does not define");
     if (!it->second)
-      throw std::runtime_error(path + ":" + std::to_string(p.line) + ": annotation " + p.id + ": time slot " + ref +
-                               " has no TIME_VALUE (unaligned annotations are not supported)");
+      throw ImportError(
+          path, int(p.line),
+          "annotation " + p.id + ": time slot " + ref + " has no TIME_VALUE (unaligned annotations are not supported)");
     return *it->second;
   };
   for (const Pending& p : pending)
@@ -297,13 +299,12 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
     if (p.type == kLogType && !includeLogTiers) continue;
     auto it = times.find(p.id);
     if (it == times.end())
-      throw std::runtime_error(path + ":" + std::to_string(p.line) + ": annotation " + p.id +
-                               " refers to annotation '" + p.parentRef + "' that does not exist");
+      throw ImportError(path, int(p.line),
+                        "annotation " + p.id + " refers to annotation '" + p.parentRef + "' that does not exist");
     AnnotationRow a;
     a.start_ms = it->second.first;
-    a.end_ms = it->second.second;
-    if (a.end_ms < a.start_ms)
-      throw std::runtime_error(path + ":" + std::to_string(p.line) + ": annotation " + p.id + " ends before it starts");
+    a.end_ms = p.type == kPointType ? a.start_ms : it->second.second;
+    if (a.end_ms < a.start_ms) throw ImportError(path, int(p.line), "annotation " + p.id + " ends before it starts");
     a.label = p.label;
     a.coder = p.annotator;
     a.source = p.type == kProposedType ? "proposed" : "imported";
@@ -321,17 +322,9 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
   return rows;
 }
 
-int64_t EafFile::importInto(int64_t trialId, const std::string& path) {
+ImportResult EafFile::importInto(int64_t trialId, const std::string& path, const ImportOptions& options) {
   TrialDao(db_.connection()).get(trialId);
-  std::vector<AnnotationRow> rows = parse(path);
-  WriteTransaction transaction(db_.connection());
-  AnnotationDao dao(db_.connection());
-  for (AnnotationRow& a : rows) {
-    a.trialId = trialId;
-    dao.insert(a);
-  }
-  transaction.commit();
-  return static_cast<int64_t>(rows.size());
+  return storeImportedAnnotations(db_, trialId, "eaf", path, parse(path), options);
 }
 
 }  // namespace eiha::sessions

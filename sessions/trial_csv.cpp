@@ -3,6 +3,7 @@
 #include <QJsonDocument>
 
 #include "sessions/annotation_dao.h"
+#include "sessions/annotation_import.h"
 #include "sessions/csv_table.h"
 #include "sessions/event_dao.h"
 #include "sessions/experience_dao.h"
@@ -49,10 +50,11 @@ int64_t TrialCsv::exportEvents(int64_t trialId, const std::string& path) {
 int64_t TrialCsv::exportAnnotations(int64_t trialId, const std::string& path) {
   TrialDao(db_.connection()).get(trialId);
   CsvTable table;
-  table.header = {"id", "coder", "tier", "label", "start_ms", "end_ms", "source", "created_at", "modified_at"};
+  table.header = {"id",     "coder",  "tier",       "label",       "start_ms",
+                  "end_ms", "source", "created_at", "modified_at", "comment"};
   for (const AnnotationRow& a : AnnotationDao(db_.connection()).annotations(trialId))
     table.rows.push_back({std::to_string(a.id), a.coder, a.tier, a.label, std::to_string(a.start_ms),
-                          std::to_string(a.end_ms), a.source, a.createdAt, a.modifiedAt});
+                          std::to_string(a.end_ms), a.source, a.createdAt, a.modifiedAt, a.comment});
   table.write(path);
   return static_cast<int64_t>(table.rows.size());
 }
@@ -76,35 +78,31 @@ int64_t TrialCsv::exportExperiences(int64_t trialId, const std::string& path) {
   return static_cast<int64_t>(table.rows.size());
 }
 
-int64_t TrialCsv::importAnnotations(int64_t trialId, const std::string& path, const std::string& defaultCoder) {
+ImportResult TrialCsv::importAnnotations(int64_t trialId, const std::string& path, const ImportOptions& options) {
   TrialDao(db_.connection()).get(trialId);
   const CsvTable table = CsvTable::read(path);
-  const size_t tier = table.requireColumn("tier", path), label = table.requireColumn("label", path),
-               start = table.requireColumn("start_ms", path), end = table.requireColumn("end_ms", path);
-  const auto coder = table.column("coder");
+  const size_t label = table.requireColumn("label", path), start = table.requireColumn("start_ms", path),
+               end = table.requireColumn("end_ms", path);
+  const auto coder = table.column("coder"), tier = table.column("tier"), comment = table.column("comment");
   std::vector<AnnotationRow> rows;
   for (size_t i = 0; i < table.rows.size(); ++i) {
     const auto& r = table.rows[i];
     const int line = table.rowLines[i];
     AnnotationRow a;
-    a.trialId = trialId;
-    a.tier = r[tier];
-    if (a.tier.empty()) throw std::runtime_error(path + ": line " + std::to_string(line) + ": empty tier");
     a.label = r[label];
+    if (a.label.empty()) throw ImportError(path, line, "empty label");
+    a.tier = tier && !r[*tier].empty() ? r[*tier] : a.label;
     a.start_ms = CsvTable::parseInteger(r[start], path, line, "start_ms");
     a.end_ms = CsvTable::parseInteger(r[end], path, line, "end_ms");
     if (a.end_ms < a.start_ms || a.start_ms < 0)
-      throw std::runtime_error(path + ": line " + std::to_string(line) + ": end_ms " + std::to_string(a.end_ms) +
-                               " before start_ms " + std::to_string(a.start_ms) + " (or negative time)");
-    a.coder = coder && !r[*coder].empty() ? r[*coder] : defaultCoder;
-    a.source = "imported";
+      throw ImportError(path, line,
+                        "end_ms " + std::to_string(a.end_ms) + " before start_ms " + std::to_string(a.start_ms) +
+                            " (or negative time)");
+    if (coder) a.coder = r[*coder];
+    if (comment) a.comment = r[*comment];
     rows.push_back(a);
   }
-  WriteTransaction transaction(db_.connection());
-  AnnotationDao dao(db_.connection());
-  for (const AnnotationRow& a : rows) dao.insert(a);
-  transaction.commit();
-  return static_cast<int64_t>(rows.size());
+  return storeImportedAnnotations(db_, trialId, "annotations-csv", path, std::move(rows), options);
 }
 
 int64_t TrialCsv::importEvents(int64_t trialId, const std::string& path) {

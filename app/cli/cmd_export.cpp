@@ -16,15 +16,17 @@ namespace eiha::cli {
 namespace {
 
 const char* kUsage =
-    "Usage: eiha export --trial ID --format FORMAT --out FILE [--db FILE]\n"
-    "  FORMAT: frames-csv, events-csv, annotations-csv, experiences-csv, eaf, boris";
+    "Usage: eiha export --trial ID --format FORMAT --out FILE [--db FILE] [--with-media]\n"
+    "  FORMAT: frames-csv, events-csv, annotations-csv, experiences-csv, eaf, boris\n"
+    "  eaf and boris reference the trial's videos (with --with-media: copied beside FILE)";
 
 int exportCommand(const std::vector<std::string>& args) {
   Options options;
   options.value("db", "study database (default ~/.local/share/eiha-workbench/sessions.sqlite)")
       .value("trial", "id of the trial (see eiha trials)")
       .value("format", "frames-csv, events-csv, annotations-csv, experiences-csv, eaf or boris")
-      .value("out", "file to write");
+      .value("out", "file to write")
+      .flag("with-media", "eaf, boris: copy the trial's videos beside the exported file and reference the copies");
   if (!options.parse(args, kUsage)) return 0;
   const int64_t trial = options.getInt("trial");
   const std::string format = options.get("format");
@@ -45,12 +47,16 @@ int exportCommand(const std::vector<std::string>& args) {
   } else if (format == "experiences-csv") {
     count = sessions::TrialCsv(db).exportExperiences(trial, out);
     what = "experiences";
-  } else if (format == "eaf") {
-    count = sessions::EafFile(db).exportTrial(trial, out);
-    what = "coder annotations (plus action, face and beat tiers)";
-  } else if (format == "boris") {
-    count = sessions::BorisExport(db).exportTrial(trial, out);
-    what = "coded events";
+  } else if (format == "eaf" || format == "boris") {
+    sessions::ExportOptions exportOptions;
+    exportOptions.withMedia = options.has("with-media");
+    const sessions::ExportResult result = format == "eaf"
+                                              ? sessions::EafFile(db).exportTrial(trial, out, exportOptions)
+                                              : sessions::BorisExport(db).exportTrial(trial, out, exportOptions);
+    count = result.written;
+    what = format == "eaf" ? "coder annotations (plus action, face and beat tiers)" : "coded events (plus the log's)";
+    for (const std::string& media : result.mediaFiles) std::cout << "video: " << media << "\n";
+    for (const std::string& warning : result.warnings) std::cerr << "eiha export: warning: " << warning << "\n";
   } else {
     throw UsageError("unknown --format '" + format + "' (see --help)");
   }

@@ -26,4 +26,15 @@ void writeFileBytes(const std::string& path, const std::string& bytes);
 /// Permission bits (e.g. 0600) of a file.
 unsigned permissions(const std::string& path);
 
+/// The message of the exception `f` throws ("" if it throws none).
+template <typename F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  return "";
+}
+
 }  // namespace eiha::testing

@@ -19,6 +19,7 @@
 #include "tests/sessions/support_store.h"
 
 using namespace eiha::sessions;
+using eiha::testing::errorOf;
 using eiha::testing::scalar;
 
 namespace {
@@ -43,17 +44,6 @@ class CodingDaoTest : public eiha::testing::StoreTest {
   Database db_;
   int64_t trial_ = 0, other_ = 0;
 };
-
-/// The message of the exception `f` throws ("" if none).
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& error) {
-    return error.what();
-  }
-  return "";
-}
 
 }  // namespace
 

@@ -4,15 +4,20 @@
 
 #include <gtest/gtest.h>
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSqlQuery>
+#include <QUrl>
 #include <set>
 #include <tuple>
 
 #include "sessions/annotation_dao.h"
 #include "sessions/boris_export.h"
+#include "sessions/boris_import.h"
+#include "sessions/coding_dao.h"
 #include "sessions/csv_table.h"
 #include "sessions/database.h"
 #include "sessions/eaf_file.h"
@@ -21,12 +26,15 @@
 #include "sessions/recorder.h"
 #include "sessions/trial_csv.h"
 #include "sessions/trial_dao.h"
+#include "sessions/trial_tracks.h"
 #include "tests/sessions/support_store.h"
 #include "tests/sessions/support_synthetic.h"
 
 using namespace eiha::sessions;
 using eiha::core::SensorLayout;
 using eiha::testing::readFileBytes;
+using eiha::testing::errorOf;
+using eiha::testing::scalar;
 using eiha::testing::syntheticRaw;
 using eiha::testing::syntheticSnapshot;
 using eiha::testing::writeFileBytes;
@@ -119,7 +127,7 @@ TEST_F(ExportTest, EventsCsvRoundTrip) {
 TEST_F(ExportTest, AnnotationsCsvRoundTripKeepsTextWithCommasQuotesAndNewlines) {
   const std::string out = path("annotations.csv");
   EXPECT_EQ(TrialCsv(db_).exportAnnotations(trial_, out), 5);
-  EXPECT_EQ(TrialCsv(db_).importAnnotations(other_, out), 5);
+  EXPECT_EQ(TrialCsv(db_).importAnnotations(other_, out).imported, 5);
   EXPECT_EQ(keys(AnnotationDao(db_.connection()).annotations(other_), false),
             keys(AnnotationDao(db_.connection()).annotations(trial_), false));
   for (const auto& a : AnnotationDao(db_.connection()).annotations(other_)) EXPECT_EQ(a.source, "imported");
@@ -166,7 +174,7 @@ TEST_F(ExportTest, MalformedCsvNamesTheLineAndImportsNothing) {
 
 TEST_F(ExportTest, EafRoundTripKeepsEveryAnnotation) {
   const std::string out = path("trial.eaf");
-  EXPECT_EQ(EafFile(db_).exportTrial(trial_, out), 5);
+  EXPECT_EQ(EafFile(db_).exportTrial(trial_, out).written, 5);
   const std::string xml = readFileBytes(out);
   EXPECT_NE(xml.find("<ANNOTATION_DOCUMENT"), std::string::npos);
   EXPECT_NE(xml.find("FORMAT=\"3.0\""), std::string::npos);
@@ -187,7 +195,7 @@ TEST_F(ExportTest, EafRoundTripKeepsEveryAnnotation) {
     if (a.source != "proposed") a.source = "imported";
   EXPECT_EQ(keys(parsed), keys(original));
 
-  EXPECT_EQ(EafFile(db_).importInto(other_, out), 5);
+  EXPECT_EQ(EafFile(db_).importInto(other_, out).imported, 5);
   EXPECT_EQ(keys(AnnotationDao(db_.connection()).annotations(other_)), keys(original));
 }
 
@@ -218,7 +226,7 @@ TEST_F(ExportTest, EafLogTiersHoldActionsFaceAndBeats) {
 }
 
 TEST_F(ExportTest, EafWrittenByElanImports) {
-  EXPECT_EQ(EafFile(db_).importInto(other_, kData + "coded_by_elan.eaf"), 3);
+  EXPECT_EQ(EafFile(db_).importInto(other_, kData + "coded_by_elan.eaf").imported, 3);
   const auto rows = AnnotationDao(db_.connection()).annotations(other_);
   std::multiset<AnnotationKey> expected = {
       {"partner turns", "", "hide", 1250, 2980, "imported"},
@@ -260,8 +268,8 @@ TEST_F(ExportTest, MalformedEafNamesFileAndLineAndImportsNothing) {
 
 TEST_F(ExportTest, BorisProjectHasTheVideoAndCodedEvents) {
   const std::string out = path("trial.boris");
-  // 6 action runs x 2 + face start/stop 2 + 2 beats + 5 annotations x 2 = 26.
-  EXPECT_EQ(BorisExport(db_).exportTrial(trial_, out), 26);
+  // 5 coded events; with the log: 6 action runs x 2 + face start/stop 2 + 2 beats + 5 annotations x 2 = 26.
+  EXPECT_EQ(BorisExport(db_).exportTrial(trial_, out).written, 5);
   QFile f(QString::fromStdString(out));
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   const QJsonObject project = QJsonDocument::fromJson(f.readAll()).object();
@@ -352,4 +360,298 @@ TEST_F(ExportTest, MalformedPupilFileImportsNothing) {
   EXPECT_THROW(PupilGazeImport(db_).importInto(other_, bad, options), std::runtime_error);
   EXPECT_THROW(PupilGazeImport(db_).importInto(other_, bad, {}), std::runtime_error);  // no sync, no start
   EXPECT_TRUE(EventDao(db_.connection()).events(other_, "gaze").empty());
+}
+
+// --- Coded tracks, media references, duplicate imports, BORIS import ---------
+
+namespace {
+
+using CodedKey =
+    std::tuple<std::string, std::string, int64_t, int64_t, std::string>;  // coder, label, start, end, comment
+
+std::multiset<CodedKey> codedKeys(const std::vector<CodedEvent>& events, bool withComment = true) {
+  std::multiset<CodedKey> out;
+  for (const auto& e : events) out.insert({e.coder, e.label, e.start_ms, e.end_ms, withComment ? e.comment : ""});
+  return out;
+}
+
+QJsonObject readJson(const std::string& file) {
+  QFile f(QString::fromStdString(file));
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+class CodedTrackTest : public ExportTest {
+ protected:
+  void SetUp() override {
+    ExportTest::SetUp();
+    QSqlQuery(db_.connection()).exec("DELETE FROM annotation");
+    CodingDao dao(db_);
+    auto add = [&](const std::string& coder, const std::string& label, int64_t s, int64_t e,
+                   const std::string& comment = "") {
+      CodedEvent event;
+      event.trialId = trial_;
+      event.coder = coder;
+      event.label = label;
+      event.start_ms = s;
+      event.end_ms = e;
+      event.comment = comment;
+      dao.insertEvent(event);
+    };
+    add("anna", "robot peek-a-boo turn", 1500, 3000);
+    add("anna", "human peek-a-boo turn", 2040, 3520);
+    add("anna", "note", 2600, 2600, "partner laughs");
+    add("ben", "robot peek-a-boo turn", 1520, 2960);
+    add("ben", "note", 400, 400, "late start");
+    third_ = TrialDao(db_.connection()).insert({"exports", "P05", "none", "{}", 13, "{}", ""}, "");
+  }
+  std::string video() const {
+    return QDir::cleanPath(
+               QString::fromStdString(path("study.sqlite-media/trial-" + std::to_string(trial_) + "-robot_camera.avi")))
+        .toStdString();
+  }
+  int64_t third_ = 0;
+};
+
+}  // namespace
+
+TEST(TrialTracks, ActionRunsAndFaceHiddenIntervalsWorkedByHand) {
+  std::vector<FrameRow> frames(6);
+  const char* actions[] = {"home", "home", "home", "hide-face", "hide-face", "home"};
+  for (int i = 0; i < 6; ++i) {
+    frames[i].step = i;
+    frames[i].t_ms = 100 * i;
+    frames[i].action = actions[i];
+  }
+  EXPECT_EQ(actionRuns(frames),
+            (std::vector<TrackInterval>{{0, 300, "home"}, {300, 500, "hide-face"}, {500, 600, "home"}}));
+  EXPECT_TRUE(actionRuns({}).empty());
+  const std::vector<EventRow> events = {{0, 200, "face_lost", 0, "{}"},
+                                        {0, 250, "face_lost", 0, "{}"},
+                                        {0, 900, "face_found", 0, "{}"},
+                                        {0, 1000, "beat", 1, "{}"},
+                                        {0, 1400, "face_lost", 0, "{}"}};
+  EXPECT_EQ(faceHiddenIntervals(events, 2000),
+            (std::vector<TrackInterval>{{200, 900, "face hidden"}, {1400, 2000, "face hidden"}}));
+  EXPECT_EQ(recordEnd_ms(frames, events), 1400);
+}
+
+TEST_F(CodedTrackTest, EafRoundTripOfCodedTracksKeepsCodersLabelsTimesAndInstants) {
+  const std::string out = path("coded.eaf");
+  EXPECT_EQ(EafFile(db_).exportTrial(trial_, out).written, 5);
+  const std::string xml = readFileBytes(out);
+  // One tier per label group and coder; the notes are instants, on a point tier.
+  for (const char* tier : {"robot peek-a-boo turn@anna", "human peek-a-boo turn@anna", "note@anna",
+                           "robot peek-a-boo turn@ben", "note@ben"})
+    EXPECT_NE(xml.find(std::string("TIER_ID=\"") + tier + "\""), std::string::npos) << tier;
+  EXPECT_NE(xml.find("LINGUISTIC_TYPE_REF=\"eiha-point\" ANNOTATOR=\"anna\" TIER_ID=\"note@anna\""), std::string::npos);
+  // The instant at 2600 ms is one video frame long in the file (40 ms at 25 fps): a slot at 2640.
+  EXPECT_NE(xml.find("TIME_VALUE=\"2640\""), std::string::npos);
+
+  const ImportResult imported = EafFile(db_).importInto(third_, out);
+  EXPECT_EQ(imported.imported, 5);
+  CodingDao dao(db_);
+  const std::multiset<CodedKey> expected = {{"anna", "robot peek-a-boo turn", 1500, 3000, ""},
+                                            {"anna", "human peek-a-boo turn", 2040, 3520, ""},
+                                            {"anna", "note", 2600, 2600, ""},
+                                            {"ben", "robot peek-a-boo turn", 1520, 2960, ""},
+                                            {"ben", "note", 400, 400, ""}};
+  EXPECT_EQ(codedKeys(dao.events(third_), false), expected);
+  for (const CodedEvent& e : dao.events(third_)) {
+    EXPECT_EQ(e.source, CodedEventSource::Imported);
+    EXPECT_EQ(e.tier, e.label);
+  }
+}
+
+TEST_F(CodedTrackTest, EafReferencesTheVideosRelativelyOrCopiesThemWithMedia) {
+  // An external room video that started 2.5 s before the trial, and one that is missing.
+  QDir(QString::fromStdString(path(""))).mkpath("room");
+  writeFileBytes(path("room/cam.mp4"), "not really a video");
+  CodingDao(db_).insertVideoLink({0, trial_, "room/cam.mp4", -2500, "room camera"});
+  CodingDao(db_).insertVideoLink({0, trial_, "gone.mp4", 0, ""});
+  QDir(QString::fromStdString(path(""))).mkpath("exports");
+  const std::string out = path("exports/trial.eaf");
+  const ExportResult referenced = EafFile(db_).exportTrial(trial_, out);
+  ASSERT_EQ(referenced.mediaFiles.size(), 3u);
+  EXPECT_EQ(referenced.mediaFiles[0], video());
+  ASSERT_EQ(referenced.warnings.size(), 1u);
+  EXPECT_NE(referenced.warnings[0].find(path("gone.mp4") + " does not exist"), std::string::npos);
+  std::string xml = readFileBytes(out);
+  const std::string name = "trial-" + std::to_string(trial_) + "-robot_camera.avi";
+  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"../study.sqlite-media/" + name + "\""), std::string::npos);
+  EXPECT_NE(xml.find("MEDIA_URL=\"" + QUrl::fromLocalFile(QString::fromStdString(video())).toString().toStdString()),
+            std::string::npos);
+  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"../room/cam.mp4\" TIME_ORIGIN=\"2500\""), std::string::npos) << xml;
+
+  QDir(QString::fromStdString(path(""))).mkpath("pack");
+  ExportOptions withMedia;
+  withMedia.withMedia = true;
+  std::vector<std::pair<int64_t, int64_t>> progress;
+  withMedia.progress = [&](int64_t done, int64_t total) { progress.emplace_back(done, total); };
+  const ExportResult copied = EafFile(db_).exportTrial(trial_, path("pack/trial.eaf"), withMedia);
+  EXPECT_EQ(copied.mediaFiles[0], path("pack/" + name));
+  EXPECT_EQ(readFileBytes(path("pack/" + name)), readFileBytes(video()));
+  EXPECT_EQ(readFileBytes(path("pack/cam.mp4")), "not really a video");
+  xml = readFileBytes(path("pack/trial.eaf"));
+  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"./" + name + "\""), std::string::npos);
+  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"./cam.mp4\" TIME_ORIGIN=\"2500\""), std::string::npos);
+  EXPECT_EQ(progress.front(), std::make_pair(int64_t(0), int64_t(5)));
+  EXPECT_EQ(progress.back(), std::make_pair(int64_t(5), int64_t(5)));
+}
+
+TEST_F(CodedTrackTest, ImportingTheSameFileTwiceIsRefusedOrReplacesOnRequest) {
+  const std::string out = path("coded.eaf");
+  EafFile(db_).exportTrial(trial_, out);
+  EXPECT_EQ(EafFile(db_).importInto(third_, out).imported, 5);
+  const std::string refused = errorOf([&] { EafFile(db_).importInto(third_, out); });
+  EXPECT_NE(refused.find(out + " was already imported into trial " + std::to_string(third_)), std::string::npos)
+      << refused;
+  EXPECT_NE(refused.find("(5 annotations, from " + out + ", same content)"), std::string::npos) << refused;
+  EXPECT_THROW(EafFile(db_).importInto(third_, out), DuplicateImportError);
+  EXPECT_EQ(annotationCount(third_), 5);
+  // The same content under another name is the same file.
+  writeFileBytes(path("copy.eaf"), readFileBytes(out));
+  EXPECT_THROW(EafFile(db_).importInto(third_, path("copy.eaf")), DuplicateImportError);
+  // Another trial may import it.
+  EXPECT_EQ(EafFile(db_).importInto(other_, out).imported, 5);
+
+  // A hand edit of the coded track made in the workbench beside the import stays.
+  CodedEvent own;
+  own.trialId = third_;
+  own.coder = "cleo";
+  own.label = "note";
+  CodingDao(db_).insertEvent(own);
+  ImportOptions replace;
+  replace.replace = true;
+  const ImportResult again = EafFile(db_).importInto(third_, out, replace);
+  EXPECT_EQ(again.replaced, 5);
+  EXPECT_EQ(again.imported, 5);
+  EXPECT_EQ(annotationCount(third_), 6);
+  EXPECT_EQ(scalar(db_, "SELECT count(*) FROM annotation_import WHERE trial_id = " + std::to_string(third_)).toInt(),
+            1);
+
+  // The file changed since (more coding in ELAN): still refused by its path, replaced on request.
+  QSqlQuery(db_.connection()).exec("DELETE FROM annotation WHERE coder = 'ben'");
+  EafFile(db_).exportTrial(trial_, out);
+  const std::string changed = errorOf([&] { EafFile(db_).importInto(third_, out); });
+  EXPECT_NE(changed.find("content changed since"), std::string::npos) << changed;
+  // ben's two imported events were deleted meanwhile: the three of anna's remain to replace.
+  EXPECT_EQ(EafFile(db_).importInto(third_, out, replace).replaced, 3);
+  EXPECT_EQ(annotationCount(third_), 1 + 3);
+
+  // The same check for CSV.
+  const std::string csv = path("coded.csv");
+  TrialCsv(db_).exportAnnotations(trial_, csv);
+  EXPECT_EQ(TrialCsv(db_).importAnnotations(third_, csv).imported, 3);
+  EXPECT_THROW(TrialCsv(db_).importAnnotations(third_, csv), DuplicateImportError);
+  EXPECT_EQ(TrialCsv(db_).importAnnotations(third_, csv, replace).replaced, 3);
+}
+
+TEST_F(CodedTrackTest, CsvImportTakesCommentsAndDefaultsTierAndCoder) {
+  const std::string csv = path("hand.csv");
+  writeFileBytes(csv, "label,start_ms,end_ms,comment\nhuman drumming turn,4100,5200,\"loud, fast\"\nnote,300,300,\n");
+  ImportOptions options;
+  options.coder = "dora";
+  options.shift_ms = 1000;
+  EXPECT_EQ(TrialCsv(db_).importAnnotations(third_, csv, options).imported, 2);
+  const std::multiset<CodedKey> expected = {{"dora", "human drumming turn", 5100, 6200, "loud, fast"},
+                                            {"dora", "note", 1300, 1300, ""}};
+  EXPECT_EQ(codedKeys(CodingDao(db_).events(third_)), expected);
+  writeFileBytes(path("bad.csv"), "label,start_ms,end_ms\nnote,300,200\n");
+  EXPECT_EQ(errorOf([&] { TrialCsv(db_).importAnnotations(third_, path("bad.csv")); }),
+            path("bad.csv") + ":2: end_ms 200 before start_ms 300 (or negative time)");
+}
+
+TEST_F(CodedTrackTest, BorisExportNamesTheVideoAndCarriesTheCodedEvents) {
+  CodingDao(db_).ensureScheme("exports");
+  const std::string out = path("coded.boris");
+  EXPECT_EQ(BorisExport(db_).exportTrial(trial_, out).written, 5);
+  QJsonObject project = readJson(out);
+  QJsonObject observation = project["observations"].toObject()[QString("trial-%1").arg(trial_)].toObject();
+  EXPECT_EQ(observation["type"].toString(), "MEDIA");
+  EXPECT_EQ(observation["file"].toObject()["1"].toArray()[0].toString().toStdString(), video());
+  EXPECT_DOUBLE_EQ(
+      observation["media_info"].toObject()["length"].toObject()[QString::fromStdString(video())].toDouble(),
+      0.76);  // 20 frames every 40 ms
+  // The scheme's keys and colours; the note a point event.
+  bool sawScheme = false;
+  for (const auto& b : project["behaviors_conf"].toObject()) {
+    const QJsonObject o = b.toObject();
+    if (o["code"].toString() == "note") {
+      sawScheme = true;
+      EXPECT_EQ(o["type"].toString(), "Point event");
+      EXPECT_EQ(o["key"].toString(), "N");
+    }
+  }
+  EXPECT_TRUE(sawScheme);
+  // anna's events: the robot turn's start and stop, the note once with its comment.
+  std::vector<std::tuple<double, std::string, std::string>> anna;
+  for (const auto& value : observation["events"].toArray()) {
+    const QJsonArray e = value.toArray();
+    if (e[1].toString() == "anna")
+      anna.emplace_back(e[0].toDouble(), e[2].toString().toStdString(), e[4].toString().toStdString());
+  }
+  EXPECT_EQ(anna, (std::vector<std::tuple<double, std::string, std::string>>{{1.5, "robot peek-a-boo turn", ""},
+                                                                             {2.04, "human peek-a-boo turn", ""},
+                                                                             {2.6, "note", "partner laughs"},
+                                                                             {3.0, "robot peek-a-boo turn", ""},
+                                                                             {3.52, "human peek-a-boo turn", ""}}));
+
+  ExportOptions withMedia;
+  withMedia.withMedia = true;
+  QDir(QString::fromStdString(path(""))).mkpath("pack");
+  BorisExport(db_).exportTrial(trial_, path("pack/coded.boris"), withMedia);
+  observation =
+      readJson(path("pack/coded.boris"))["observations"].toObject()[QString("trial-%1").arg(trial_)].toObject();
+  const std::string name = "trial-" + std::to_string(trial_) + "-robot_camera.avi";
+  EXPECT_EQ(observation["file"].toObject()["1"].toArray()[0].toString().toStdString(), name);
+  EXPECT_EQ(readFileBytes(path("pack/" + name)), readFileBytes(video()));
+
+  // A trial without video is a live observation.
+  BorisExport(db_).exportTrial(other_, path("live.boris"));
+  observation = readJson(path("live.boris"))["observations"].toObject()[QString("trial-%1").arg(other_)].toObject();
+  EXPECT_EQ(observation["type"].toString(), "LIVE");
+}
+
+TEST_F(CodedTrackTest, BorisRoundTripImportsTheCodedEventsWithoutTheLog) {
+  const std::string out = path("coded.boris");
+  BorisExport(db_).exportTrial(trial_, out);
+  EXPECT_EQ(BorisImport(db_).importInto(third_, out).imported, 5);
+  EXPECT_EQ(codedKeys(CodingDao(db_).events(third_)), codedKeys(CodingDao(db_).events(trial_)));
+  EXPECT_THROW(BorisImport(db_).importInto(third_, out), DuplicateImportError);
+}
+
+TEST_F(CodedTrackTest, ABorisProjectCodedElsewhereImportsAsACodersTrack) {
+  const std::string file = path("lab.boris");
+  const std::string head = R"({"project_format_version": "7.0",
+ "behaviors_conf": {"0": {"code": "peek", "type": "State event", "key": "p"},
+                    "1": {"code": "laugh", "type": "Point event", "key": "l"}},
+ "observations": {"session 3": {"type": "MEDIA", "time offset": 0, "events": [
+)";
+  writeFileBytes(file, head + R"(  [1.25, "child", "peek", "", "first", 31],
+  [2.5, "", "laugh", "", "", 62],
+  [3.0, "child", "peek", "", "", 75],
+  [4.0, "", "peek", "", "", 100],
+  [4.75, "", "peek", "", "", 118]]}}})");
+  ImportOptions options;
+  options.coder = "eve";
+  options.shift_ms = -250;  // the room video started 250 ms before the trial
+  EXPECT_EQ(BorisImport(db_).importInto(third_, file, options).imported, 3);
+  EXPECT_EQ(codedKeys(CodingDao(db_).events(third_)), (std::multiset<CodedKey>{{"eve", "peek", 1000, 2750, "first"},
+                                                                               {"eve", "laugh", 2250, 2250, ""},
+                                                                               {"eve", "peek", 3750, 4500, ""}}));
+
+  auto expectError = [&](const std::string& content, const std::string& message) {
+    writeFileBytes(path("bad.boris"), content);
+    EXPECT_EQ(errorOf([&] { BorisImport(db_).importInto(other_, path("bad.boris")); }), path("bad.boris") + message);
+  };
+  expectError(head + R"(  [1.25, "child", "peek", "", "", 31]]}}})",
+              ": observation 'session 3': state event 'peek' of 'child' started at 1.250000 s is never stopped");
+  expectError(head + R"(  [1.25, "child", "jump", "", "", 31]]}}})",
+              ": observation 'session 3', event 0: behaviour 'jump' is not in behaviors_conf");
+  expectError(head + "  [1.25, \"child\",\n \"peek\" \"\"]]}}}",
+              ":6: not a BORIS project (JSON: missing value separator)");
+  expectError(R"({"observations": {"a": {}, "b": {}}})",
+              ": the project has 2 observations; name the one to import (a, b)");
+  EXPECT_EQ(annotationCount(other_), 0);
 }

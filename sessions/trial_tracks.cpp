@@ -1,0 +1,95 @@
+#include "sessions/trial_tracks.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+
+#include "sessions/coding_dao.h"
+#include "sessions/media_dao.h"
+#include "sessions/sql_util.h"
+
+namespace eiha::sessions {
+
+std::vector<TrackInterval> actionRuns(const std::vector<FrameRow>& frames, int64_t step_ms) {
+  std::vector<TrackInterval> runs;
+  for (size_t i = 0; i < frames.size();) {
+    size_t j = i;
+    while (j < frames.size() && frames[j].action == frames[i].action) ++j;
+    const int64_t end = j < frames.size() ? frames[j].t_ms : frames[j - 1].t_ms + step_ms;
+    runs.push_back({frames[i].t_ms, std::max(end, frames[i].t_ms + 1), frames[i].action});
+    i = j;
+  }
+  return runs;
+}
+
+std::vector<TrackInterval> faceHiddenIntervals(const std::vector<EventRow>& events, int64_t trialEnd_ms) {
+  std::vector<TrackInterval> hidden;
+  std::optional<int64_t> lostAt;
+  for (const EventRow& e : events) {
+    if (e.kind == "face_lost" && !lostAt) lostAt = e.t_ms;
+    if (e.kind == "face_found" && lostAt) {
+      hidden.push_back({*lostAt, std::max(e.t_ms, *lostAt + 1), "face hidden"});
+      lostAt.reset();
+    }
+  }
+  if (lostAt) hidden.push_back({*lostAt, std::max(trialEnd_ms, *lostAt + 1), "face hidden"});
+  return hidden;
+}
+
+int64_t recordEnd_ms(const std::vector<FrameRow>& frames, const std::vector<EventRow>& events, int64_t step_ms) {
+  int64_t end = frames.empty() ? 0 : frames.back().t_ms + step_ms;
+  for (const EventRow& e : events) end = std::max(end, e.t_ms);
+  return end;
+}
+
+std::vector<TrialVideo> trialVideos(Database& db, int64_t trialId) {
+  const QDir databaseFolder = QFileInfo(qs(db.path())).absoluteDir();
+  MediaDao mediaDao(db.connection());
+  std::vector<TrialVideo> videos;
+  for (const MediaRow& m : mediaDao.media(trialId)) {
+    if (m.kind == "audio") continue;
+    TrialVideo v;
+    v.absolutePath = QDir::cleanPath(databaseFolder.absoluteFilePath(qs(m.path))).toStdString();
+    v.kind = m.kind;
+    v.fps = m.nominalFps;
+    v.frameTimes = mediaDao.frameTimes(m.id);
+    if (!v.frameTimes.empty()) {
+      v.offset_ms = v.frameTimes.front();
+      v.duration_ms = v.frameTimes.back() - v.frameTimes.front();
+    }
+    videos.push_back(std::move(v));
+  }
+  CodingDao coding(db);
+  for (const VideoLink& link : coding.videoLinks(trialId)) {
+    TrialVideo v;
+    v.absolutePath = coding.absoluteVideoPath(link);
+    v.kind = "external";
+    v.offset_ms = link.offset_ms;
+    videos.push_back(std::move(v));
+  }
+  return videos;
+}
+
+std::string placeMedia(const TrialVideo& video, const std::string& exportPath, const ExportOptions& options,
+                       std::vector<std::string>& warnings) {
+  const QFileInfo source(qs(video.absolutePath));
+  if (!source.exists()) {
+    warnings.push_back("the video " + video.absolutePath + " does not exist; the export names it all the same");
+    return video.absolutePath;
+  }
+  if (!options.withMedia) return video.absolutePath;
+  const QDir folder = QFileInfo(qs(exportPath)).absoluteDir();
+  const QString target = folder.absoluteFilePath(source.fileName());
+  if (QFileInfo(target).canonicalFilePath() == source.canonicalFilePath()) return target.toStdString();
+  const QFileInfo existing(target);
+  if (existing.exists() && existing.size() == source.size()) return target.toStdString();
+  if (existing.exists()) QFile::remove(target);
+  if (!QFile::copy(source.absoluteFilePath(), target))
+    throw std::runtime_error("cannot copy the video " + video.absolutePath + " to " + target.toStdString());
+  return target.toStdString();
+}
+
+}  // namespace eiha::sessions
