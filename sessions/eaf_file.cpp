@@ -27,10 +27,12 @@ namespace eiha::sessions {
 namespace {
 
 constexpr const char* kProposedSuffix = " [proposed]";
+constexpr const char* kCommentsSuffix = " comments";
 
 struct EafInterval {
   int64_t start_ms, end_ms;
   std::string label;
+  std::string comment;  ///< written on the tier's "comments" child tier
 };
 
 struct EafTier {
@@ -80,7 +82,7 @@ ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, cons
     // A tier of instants only (point events) is written as one-frame annotations
     // (ELAN refuses zero-length ones) of type "eiha-point" and read back as instants.
     if (a.end_ms > a.start_ms && tier.type == kPointType) tier.type = kDefaultType;
-    tier.intervals.push_back({a.start_ms, a.end_ms, a.label});
+    tier.intervals.push_back({a.start_ms, a.end_ms, a.label, a.comment});
     ++result.written;
   }
   for (size_t t = firstCoderTier; t < tiers.size(); ++t)
@@ -130,7 +132,8 @@ ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, cons
     xml.writeEndElement();
   };
   int64_t totalAnnotations = 0;
-  for (const EafTier& tier : tiers) totalAnnotations += static_cast<int64_t>(tier.intervals.size());
+  for (const EafTier& tier : tiers)
+    for (const EafInterval& interval : tier.intervals) totalAnnotations += interval.comment.empty() ? 1 : 2;
   property("URN", QString("urn:eiha:trial:%1").arg(trialId));
   property("lastUsedAnnotationId", QString::number(totalAnnotations));
   property("eiha:trial_id", QString::number(trialId));
@@ -169,6 +172,28 @@ ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, cons
       xml.writeEndElement();
     }
     xml.writeEndElement();
+    // Comments: a child tier of symbolic associations (ELAN has no comment on an annotation).
+    const int64_t lastOfTier = annotationId;
+    const int64_t firstOfTier = lastOfTier - static_cast<int64_t>(tier.intervals.size()) + 1;
+    bool commented = false;
+    for (const EafInterval& interval : tier.intervals) commented = commented || !interval.comment.empty();
+    if (!commented) continue;
+    xml.writeStartElement("TIER");
+    xml.writeAttribute("LINGUISTIC_TYPE_REF", kCommentType);
+    if (!tier.annotator.empty()) xml.writeAttribute("ANNOTATOR", qs(tier.annotator));
+    xml.writeAttribute("PARENT_REF", qs(tier.id));
+    xml.writeAttribute("TIER_ID", qs(tier.id + kCommentsSuffix));
+    for (size_t k = 0; k < tier.intervals.size(); ++k) {
+      if (tier.intervals[k].comment.empty()) continue;
+      xml.writeStartElement("ANNOTATION");
+      xml.writeStartElement("REF_ANNOTATION");
+      xml.writeAttribute("ANNOTATION_ID", QString("a%1").arg(++annotationId));
+      xml.writeAttribute("ANNOTATION_REF", QString("a%1").arg(firstOfTier + static_cast<int64_t>(k)));
+      xml.writeTextElement("ANNOTATION_VALUE", qs(tier.intervals[k].comment));
+      xml.writeEndElement();
+      xml.writeEndElement();
+    }
+    xml.writeEndElement();
   }
   for (const char* type : {kDefaultType, kLogType, kProposedType, kPointType}) {
     xml.writeStartElement("LINGUISTIC_TYPE");
@@ -177,6 +202,12 @@ ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, cons
     xml.writeAttribute("TIME_ALIGNABLE", "true");
     xml.writeEndElement();
   }
+  xml.writeStartElement("LINGUISTIC_TYPE");
+  xml.writeAttribute("CONSTRAINTS", "Symbolic_Association");
+  xml.writeAttribute("GRAPHIC_REFERENCES", "false");
+  xml.writeAttribute("LINGUISTIC_TYPE_ID", kCommentType);
+  xml.writeAttribute("TIME_ALIGNABLE", "false");
+  xml.writeEndElement();
   const std::pair<const char*, const char*> constraints[] = {
       {"Time_Subdivision",
        "Time subdivision of parent annotation's time interval, no time gaps allowed within this interval"},
@@ -295,8 +326,17 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
       if (!p.parentRef.empty() && !times.count(p.id) && times.count(p.parentRef)) times[p.id] = times[p.parentRef];
 
   std::vector<AnnotationRow> rows;
+  std::map<std::string, size_t> rowOf;  // annotation id -> index into rows
   for (const Pending& p : pending) {
     if (p.type == kLogType && !includeLogTiers) continue;
+    if (p.type == kCommentType) {
+      auto parent = rowOf.find(p.parentRef);
+      if (parent == rowOf.end())
+        throw ImportError(path, int(p.line),
+                          "comment " + p.id + " refers to annotation '" + p.parentRef + "' that is not before it");
+      rows[parent->second].comment = p.label;
+      continue;
+    }
     auto it = times.find(p.id);
     if (it == times.end())
       throw ImportError(path, int(p.line),
@@ -317,6 +357,7 @@ std::vector<AnnotationRow> EafFile::parse(const std::string& path, bool includeL
         tier.compare(tier.size() - coderSuffix.size(), std::string::npos, coderSuffix) == 0)
       tier.resize(tier.size() - coderSuffix.size());
     a.tier = tier;
+    rowOf[p.id] = rows.size();
     rows.push_back(a);
   }
   return rows;

@@ -22,6 +22,9 @@ namespace eiha::sessions {
 ///    (ANNOTATOR = coder), linguistic type "default-lt"; a tier of point events only
 ///    has type "eiha-point" (each one video frame long, read back as instants);
 ///    proposed turns go to "tier@coder [proposed]" with type "eiha-proposed";
+///    comments go to a child tier "tier@coder comments" (type "eiha-comment",
+///    Symbolic_Association: one REF_ANNOTATION per commented annotation), read
+///    back as the comments of their parents;
 ///  - a MEDIA_DESCRIPTOR per recorded or linked video (absolute MEDIA_URL and
 ///    RELATIVE_MEDIA_URL from the .eaf's folder; with ExportOptions::withMedia the
 ///    videos are copied beside the .eaf first), TIME_ORIGIN = the media time at
@@ -50,6 +53,7 @@ class EafFile {
   static constexpr const char* kLogType = "eiha-log";
   static constexpr const char* kProposedType = "eiha-proposed";
   static constexpr const char* kPointType = "eiha-point";
+  static constexpr const char* kCommentType = "eiha-comment";
   static constexpr const char* kDefaultType = "default-lt";
 
  private:

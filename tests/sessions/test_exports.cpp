@@ -32,8 +32,8 @@
 
 using namespace eiha::sessions;
 using eiha::core::SensorLayout;
-using eiha::testing::readFileBytes;
 using eiha::testing::errorOf;
+using eiha::testing::readFileBytes;
 using eiha::testing::scalar;
 using eiha::testing::syntheticRaw;
 using eiha::testing::syntheticSnapshot;
@@ -436,11 +436,11 @@ TEST(TrialTracks, ActionRunsAndFaceHiddenIntervalsWorkedByHand) {
   EXPECT_EQ(recordEnd_ms(frames, events), 1400);
 }
 
-TEST_F(CodedTrackTest, EafRoundTripOfCodedTracksKeepsCodersLabelsTimesAndInstants) {
+TEST_F(CodedTrackTest, EafRoundTripOfCodedTracksKeepsCodersLabelsTimesInstantsAndComments) {
   const std::string out = path("coded.eaf");
   EXPECT_EQ(EafFile(db_).exportTrial(trial_, out).written, 5);
   const std::string xml = readFileBytes(out);
-  // One tier per label group and coder; the notes are instants, on a point tier.
+  // One tier per label group and coder; the notes are instants, on a point tier, their text on a child tier.
   for (const char* tier : {"robot peek-a-boo turn@anna", "human peek-a-boo turn@anna", "note@anna",
                            "robot peek-a-boo turn@ben", "note@ben"})
     EXPECT_NE(xml.find(std::string("TIER_ID=\"") + tier + "\""), std::string::npos) << tier;
@@ -453,10 +453,14 @@ TEST_F(CodedTrackTest, EafRoundTripOfCodedTracksKeepsCodersLabelsTimesAndInstant
   CodingDao dao(db_);
   const std::multiset<CodedKey> expected = {{"anna", "robot peek-a-boo turn", 1500, 3000, ""},
                                             {"anna", "human peek-a-boo turn", 2040, 3520, ""},
-                                            {"anna", "note", 2600, 2600, ""},
+                                            {"anna", "note", 2600, 2600, "partner laughs"},
                                             {"ben", "robot peek-a-boo turn", 1520, 2960, ""},
-                                            {"ben", "note", 400, 400, ""}};
-  EXPECT_EQ(codedKeys(dao.events(third_), false), expected);
+                                            {"ben", "note", 400, 400, "late start"}};
+  EXPECT_EQ(codedKeys(dao.events(third_)), expected);
+  // The comments' child tier refers to the notes' annotations.
+  EXPECT_NE(xml.find("LINGUISTIC_TYPE_REF=\"eiha-comment\" ANNOTATOR=\"anna\" PARENT_REF=\"note@anna\" "
+                     "TIER_ID=\"note@anna comments\""),
+            std::string::npos);
   for (const CodedEvent& e : dao.events(third_)) {
     EXPECT_EQ(e.source, CodedEventSource::Imported);
     EXPECT_EQ(e.tier, e.label);
