@@ -47,7 +47,7 @@ int64_t TrialCsv::exportEvents(int64_t trialId, const std::string& path) {
   return static_cast<int64_t>(table.rows.size());
 }
 
-int64_t TrialCsv::exportAnnotations(int64_t trialId, const std::string& path) {
+int64_t TrialCsv::exportAnnotations(int64_t trialId, const std::string& path, const ProgressCallback& progress) {
   TrialDao(db_.connection()).get(trialId);
   CsvTable table;
   table.header = {"id",     "coder",  "tier",       "label",       "start_ms",
@@ -55,8 +55,11 @@ int64_t TrialCsv::exportAnnotations(int64_t trialId, const std::string& path) {
   for (const AnnotationRow& a : AnnotationDao(db_.connection()).annotations(trialId))
     table.rows.push_back({std::to_string(a.id), a.coder, a.tier, a.label, std::to_string(a.start_ms),
                           std::to_string(a.end_ms), a.source, a.createdAt, a.modifiedAt, a.comment});
+  const auto total = static_cast<int64_t>(table.rows.size());
+  if (progress) progress(0, total);
   table.write(path);
-  return static_cast<int64_t>(table.rows.size());
+  if (progress) progress(total, total);
+  return total;
 }
 
 int64_t TrialCsv::exportExperiences(int64_t trialId, const std::string& path) {

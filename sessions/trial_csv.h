@@ -22,7 +22,8 @@ class TrialCsv {
   /// t_ms, kind, value, detail (JSON text).
   int64_t exportEvents(int64_t trialId, const std::string& path);
   /// id, coder, tier, label, start_ms, end_ms, source, created_at, modified_at, comment.
-  int64_t exportAnnotations(int64_t trialId, const std::string& path);
+  /// The GUI's entry point for Trial > Export (CSV); `progress` counts annotations.
+  int64_t exportAnnotations(int64_t trialId, const std::string& path, const ProgressCallback& progress = {});
   /// id, created_step, value, value_step, mass, merged_into, merged_at_step,
   /// forgotten_at_step, then count_<action> for the 11 actions.
   int64_t exportExperiences(int64_t trialId, const std::string& path);

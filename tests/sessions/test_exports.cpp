@@ -545,7 +545,10 @@ TEST_F(CodedTrackTest, ImportingTheSameFileTwiceIsRefusedOrReplacesOnRequest) {
 
   // The same check for CSV.
   const std::string csv = path("coded.csv");
-  TrialCsv(db_).exportAnnotations(trial_, csv);
+  int64_t reported = -1;
+  TrialCsv(db_).exportAnnotations(trial_, csv,
+                                  [&](int64_t done, int64_t total) { reported = done == total ? done : -1; });
+  EXPECT_EQ(reported, 3);
   EXPECT_EQ(TrialCsv(db_).importAnnotations(third_, csv).imported, 3);
   EXPECT_THROW(TrialCsv(db_).importAnnotations(third_, csv), DuplicateImportError);
   EXPECT_EQ(TrialCsv(db_).importAnnotations(third_, csv, replace).replaced, 3);
