@@ -111,8 +111,7 @@ ExportResult BorisExport::exportTrial(int64_t trialId, const std::string& path, 
   QJsonObject length, fps, hasVideo, hasAudio, offsets;
   for (size_t i = 0; i < videos.size(); ++i) {
     const TrialVideo& v = videos[i];
-    const std::string placed = placeMedia(v, path, options, result.warnings);
-    result.mediaFiles.push_back(placed);
+    const std::string placed = placeMedia(v, path, options, result);
     // BORIS finds a bare file name in the project's folder; elsewhere it needs the full path.
     const QString named = options.withMedia ? QFileInfo(qs(placed)).fileName() : qs(placed);
     const QString player = QString::number(i + 1);

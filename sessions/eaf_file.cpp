@@ -111,8 +111,7 @@ ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, cons
   xml.writeAttribute("TIME_UNITS", "milliseconds");
   const QDir eafFolder = QFileInfo(QString::fromStdString(path)).absoluteDir();
   for (const TrialVideo& v : videos) {
-    const QString absolute = qs(placeMedia(v, path, options, result.warnings));
-    result.mediaFiles.push_back(absolute.toStdString());
+    const QString absolute = qs(placeMedia(v, path, options, result));
     xml.writeStartElement("MEDIA_DESCRIPTOR");
     xml.writeAttribute("MEDIA_URL", QUrl::fromLocalFile(absolute).toString());
     xml.writeAttribute("MIME_TYPE", "video/*");

@@ -74,21 +74,31 @@ std::vector<TrialVideo> trialVideos(Database& db, int64_t trialId) {
 }
 
 std::string placeMedia(const TrialVideo& video, const std::string& exportPath, const ExportOptions& options,
-                       std::vector<std::string>& warnings) {
+                       ExportResult& result) {
   const QFileInfo source(qs(video.absolutePath));
-  if (!source.exists()) {
-    warnings.push_back("the video " + video.absolutePath + " does not exist; the export names it all the same");
+  if (!source.exists() || !options.withMedia) {
+    if (!source.exists())
+      result.warnings.push_back("the video " + video.absolutePath +
+                                " does not exist; the export names it all the same");
+    result.mediaFiles.push_back(video.absolutePath);
     return video.absolutePath;
   }
-  if (!options.withMedia) return video.absolutePath;
   const QDir folder = QFileInfo(qs(exportPath)).absoluteDir();
-  const QString target = folder.absoluteFilePath(source.fileName());
-  if (QFileInfo(target).canonicalFilePath() == source.canonicalFilePath()) return target.toStdString();
+  QString target = folder.absoluteFilePath(source.fileName());
+  auto taken = [&](const QString& candidate) {
+    return std::find(result.mediaFiles.begin(), result.mediaFiles.end(), candidate.toStdString()) !=
+           result.mediaFiles.end();
+  };
+  for (int n = 2; taken(target); ++n)
+    target = folder.absoluteFilePath(source.completeBaseName() + QString("-%1.").arg(n) + source.suffix());
   const QFileInfo existing(target);
-  if (existing.exists() && existing.size() == source.size()) return target.toStdString();
-  if (existing.exists()) QFile::remove(target);
-  if (!QFile::copy(source.absoluteFilePath(), target))
-    throw std::runtime_error("cannot copy the video " + video.absolutePath + " to " + target.toStdString());
+  const bool same = existing.canonicalFilePath() == source.canonicalFilePath();
+  if (!same && !(existing.exists() && existing.size() == source.size())) {
+    if (existing.exists()) QFile::remove(target);
+    if (!QFile::copy(source.absoluteFilePath(), target))
+      throw std::runtime_error("cannot copy the video " + video.absolutePath + " to " + target.toStdString());
+  }
+  result.mediaFiles.push_back(target.toStdString());
   return target.toStdString();
 }
 

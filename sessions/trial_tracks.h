@@ -38,9 +38,11 @@ std::vector<TrialVideo> trialVideos(Database& db, int64_t trialId);
 
 /// Where an export references a video: its own path, or (withMedia) a copy of it
 /// in the folder of the exported file `exportPath`, copied now (an existing file
-/// of the same size is kept). Returns the absolute path to reference; adds a
-/// warning when the video is missing. Throws std::runtime_error when a copy fails.
+/// of the same name and size is kept; a name another video of this export already
+/// took gets a "-2", "-3", ... suffix). Returns the absolute path to reference and
+/// appends it to result.mediaFiles; adds a warning when the video is missing.
+/// Throws std::runtime_error when a copy fails.
 std::string placeMedia(const TrialVideo& video, const std::string& exportPath, const ExportOptions& options,
-                       std::vector<std::string>& warnings);
+                       ExportResult& result);
 
 }  // namespace eiha::sessions

@@ -473,10 +473,14 @@ TEST_F(CodedTrackTest, EafReferencesTheVideosRelativelyOrCopiesThemWithMedia) {
   writeFileBytes(path("room/cam.mp4"), "not really a video");
   CodingDao(db_).insertVideoLink({0, trial_, "room/cam.mp4", -2500, "room camera"});
   CodingDao(db_).insertVideoLink({0, trial_, "gone.mp4", 0, ""});
+  // Another video of the same name, from another folder.
+  QDir(QString::fromStdString(path(""))).mkpath("hall");
+  writeFileBytes(path("hall/cam.mp4"), "another camera");
+  CodingDao(db_).insertVideoLink({0, trial_, "hall/cam.mp4", 0, "hall"});
   QDir(QString::fromStdString(path(""))).mkpath("exports");
   const std::string out = path("exports/trial.eaf");
   const ExportResult referenced = EafFile(db_).exportTrial(trial_, out);
-  ASSERT_EQ(referenced.mediaFiles.size(), 3u);
+  ASSERT_EQ(referenced.mediaFiles.size(), 4u);
   EXPECT_EQ(referenced.mediaFiles[0], video());
   ASSERT_EQ(referenced.warnings.size(), 1u);
   EXPECT_NE(referenced.warnings[0].find(path("gone.mp4") + " does not exist"), std::string::npos);
@@ -496,6 +500,8 @@ TEST_F(CodedTrackTest, EafReferencesTheVideosRelativelyOrCopiesThemWithMedia) {
   EXPECT_EQ(copied.mediaFiles[0], path("pack/" + name));
   EXPECT_EQ(readFileBytes(path("pack/" + name)), readFileBytes(video()));
   EXPECT_EQ(readFileBytes(path("pack/cam.mp4")), "not really a video");
+  EXPECT_EQ(copied.mediaFiles[3], path("pack/cam-2.mp4"));
+  EXPECT_EQ(readFileBytes(path("pack/cam-2.mp4")), "another camera");
   xml = readFileBytes(path("pack/trial.eaf"));
   EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"./" + name + "\""), std::string::npos);
   EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"./cam.mp4\" TIME_ORIGIN=\"2500\""), std::string::npos);
