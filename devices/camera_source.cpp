@@ -50,13 +50,14 @@ void CameraWorker::open() {
     connect(timer_, &QTimer::timeout, this, &CameraWorker::readOne);
   }
   try {
-    if (!detector_) detector_ = std::make_unique<FaceDetector>(config_.face);
+    if (!detector_) detector_ = std::make_unique<FaceTracker>(config_.face, config_.faceTracking);
   } catch (const std::exception& error) {
     sink_->setState(DeviceState::Lost, error.what());
     return;
   }
   failedReads_ = 0;
   index_ = 0;
+  detector_->reset();  // a reopened source starts with a whole-image search
   isFile_ = !isCameraIndex(config_.source) && std::filesystem::exists(config_.source);
   bool opened = false;
   try {

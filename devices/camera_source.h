@@ -27,7 +27,12 @@ struct CameraConfig {
   bool realTime = true;
   /// Files only: start again at the end instead of stopping (state Stopped).
   bool loopFile = false;
-  FaceDetectorConfig face;
+  /// Face detector: by default the measured fast settings (scale factor 1.2); FaceDetectorConfig{}
+  /// is the paper's Haar detector (docs/devices.md, "Face detector options").
+  FaceDetectorConfig face = fastFaceDetectorConfig();
+  /// Region-of-interest tracking around the last face: on by default (whole image at least
+  /// every 10 images and whenever the face is lost); enabled = false searches every image whole.
+  FaceTrackingConfig faceTracking = FaceTrackingConfig{.enabled = true};
   IntensityMode intensity = IntensityMode::Absolute;
   /// Consecutive failed reads of a device or stream after which it is lost.
   int failedReadsBeforeLost = 15;
@@ -72,7 +77,7 @@ class CameraWorker : public QObject {
 
   const CameraConfig config_;  // immutable
   LiveSource* const sink_;     // thread safe facade
-  std::unique_ptr<FaceDetector> detector_;
+  std::unique_ptr<FaceTracker> detector_;
   cv::VideoCapture capture_;
   QTimer* timer_ = nullptr;
   bool isFile_ = false;

@@ -8,12 +8,14 @@
 namespace eiha::devices {
 
 /// aubio onset detector settings. The defaults were chosen by measuring the
-/// F-measure at +-30 ms on drum tracks built from hydrogen-data samples (see
-/// docs/devices.md, "Choosing the onset detector").
+/// F-measure at +-30 ms and the detection latency on drum tracks built from
+/// hydrogen-data samples (see docs/devices.md, "Choosing the onset detector", and
+/// docs/performance.md, "Perception"). The earlier hop of 128 samples detected about
+/// 3 ms later at about the same F; hop 64 lost F (0.95 and below).
 struct OnsetConfig {
   std::string method = "specdiff";  ///< aubio method: hfc, energy, complex, phase, specdiff, kl, mkl, specflux
   int bufferSize = 512;             ///< FFT window, samples
-  int hopSize = 128;                ///< samples per step (2.9 ms at 44.1 kHz): the detection granularity
+  int hopSize = 80;                 ///< samples per step (1.81 ms at 44.1 kHz): the detection granularity
   double threshold = 1.0;           ///< peak-picking threshold (aubio's default is 0.3; 1.0 measured best for specdiff)
   double minInterOnset_ms = 50.0;   ///< onsets closer than this are merged
   double silence_dB = -45.0;        ///< quieter input gives no onsets (aubio default -70; -45 measured best)
