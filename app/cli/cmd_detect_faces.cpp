@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@ namespace {
 const char* kUsage =
     "Usage: eiha detect-faces FILE [--scale-factor F] [--min-neighbours N] [--min-size PX] [--max-size PX]\n"
     "                          [--cascade haar|lbp|XML] [--track] [--full-search-every N] [--roi-margin F]";
+
+std::string number(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
 
 void printFaces(int64_t frame, const std::vector<cv::Rect>& faces) {
   std::cout << "frame " << frame << ": " << faces.size() << " face" << (faces.size() == 1 ? "" : "s");
@@ -45,7 +52,7 @@ int detectFaces(const std::vector<std::string>& args) {
   const eiha::devices::FaceDetectorConfig detectorDefaults;
   const eiha::devices::FaceTrackingConfig trackingDefaults;
   Options options;
-  options.value("scale-factor", "image pyramid step (> 1)", std::to_string(detectorDefaults.scaleFactor))
+  options.value("scale-factor", "image pyramid step (> 1)", number(detectorDefaults.scaleFactor))
       .value("min-neighbours", "overlapping detections needed for a face", std::to_string(detectorDefaults.minNeighbours))
       .value("min-size", "smallest face side in pixels", std::to_string(detectorDefaults.minSize_px))
       .value("max-size", "largest face side in pixels (0 = no limit)", std::to_string(detectorDefaults.maxSize_px))
@@ -55,7 +62,7 @@ int detectFaces(const std::vector<std::string>& args) {
       .value("full-search-every", "with --track: search the whole frame at least every N frames (0 = on loss only)",
              std::to_string(trackingDefaults.fullSearchEvery_frames))
       .value("roi-margin", "with --track: region = last face grown by this fraction of its side on every side",
-             std::to_string(trackingDefaults.margin));
+             number(trackingDefaults.margin));
   if (!options.parse(args, kUsage)) return 0;
   if (options.positional().size() != 1) throw UsageError(std::string("give one image or video file\n") + kUsage);
   const std::string path = options.positional().front();
