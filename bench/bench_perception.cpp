@@ -241,9 +241,9 @@ const bool kRegistered = [] {
         ->MinTime(2.0);
   }
   for (const auto& s : onsetSettings()) {
-    benchmark::RegisterBenchmark(("BM_Onset/" + s.name).c_str(),
-                                 [&s](benchmark::State& state) { onsetLatency(state, s); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Onset/" + s.name).c_str(), [&s](benchmark::State& state) {
+      onsetLatency(state, s);
+    })->Unit(benchmark::kMillisecond);
   }
   return true;
 }();

@@ -53,11 +53,13 @@ int detectFaces(const std::vector<std::string>& args) {
   const eiha::devices::FaceTrackingConfig trackingDefaults;
   Options options;
   options.value("scale-factor", "image pyramid step (> 1)", number(detectorDefaults.scaleFactor))
-      .value("min-neighbours", "overlapping detections needed for a face", std::to_string(detectorDefaults.minNeighbours))
+      .value("min-neighbours", "overlapping detections needed for a face",
+             std::to_string(detectorDefaults.minNeighbours))
       .value("min-size", "smallest face side in pixels", std::to_string(detectorDefaults.minSize_px))
       .value("max-size", "largest face side in pixels (0 = no limit)", std::to_string(detectorDefaults.maxSize_px))
-      .value("cascade", "haar (opencv-data's haarcascade_frontalface_default.xml, default), lbp "
-                        "(lbpcascade_frontalface_improved.xml) or a cascade XML file")
+      .value("cascade",
+             "haar (opencv-data's haarcascade_frontalface_default.xml, default), lbp "
+             "(lbpcascade_frontalface_improved.xml) or a cascade XML file")
       .flag("track", "video: search a region around the last face, the whole frame when it is lost")
       .value("full-search-every", "with --track: search the whole frame at least every N frames (0 = on loss only)",
              std::to_string(trackingDefaults.fullSearchEvery_frames))

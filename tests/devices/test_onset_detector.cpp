@@ -61,7 +61,8 @@ std::vector<double> latencies_ms(const DrumTrack& track, const StreamedOnsets& s
     for (double hit : track.hitTimes_s) {
       if (std::abs(hit - streamed.onsets[i].time_s) < std::abs(nearest - streamed.onsets[i].time_s)) nearest = hit;
     }
-    if (std::abs(nearest - streamed.onsets[i].time_s) <= 0.030) result.push_back(1000.0 * (streamed.reportedAt_s[i] - nearest));
+    if (std::abs(nearest - streamed.onsets[i].time_s) <= 0.030)
+      result.push_back(1000.0 * (streamed.reportedAt_s[i] - nearest));
   }
   return result;
 }
@@ -113,8 +114,8 @@ TEST(OnsetDetector, FMeasureOnAHeldOutDrumTrackIsAtLeast095) {
   std::printf(
       "hits %zu, onsets %zu, TP %d FP %d FN %d, F %.3f, timing error %.1f ms, detection latency mean %.1f ms "
       "max %.1f ms (10 ms blocks)\n",
-      track.hitTimes_s.size(), streamed.onsets.size(), score.truePositives, score.falsePositives,
-      score.falseNegatives, score.fMeasure(), score.meanError_ms, mean(latency),
+      track.hitTimes_s.size(), streamed.onsets.size(), score.truePositives, score.falsePositives, score.falseNegatives,
+      score.fMeasure(), score.meanError_ms, mean(latency),
       latency.empty() ? 0.0 : *std::max_element(latency.begin(), latency.end()));
   RecordProperty("f_measure", std::to_string(score.fMeasure()));
   EXPECT_GE(score.fMeasure(), 0.95);
