@@ -191,6 +191,11 @@ std::string TcpStream::readLine(int timeout_ms) {
   return line;
 }
 
+bool TcpStream::readable(int timeout_ms) const {
+  pollfd p{fd_, POLLIN, 0};
+  return ::poll(&p, 1, timeout_ms) > 0;
+}
+
 void TcpStream::abort() {
   aborted_.store(true);
   if (fd_ >= 0) ::shutdown(fd_, SHUT_RDWR);

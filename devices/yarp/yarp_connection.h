@@ -33,6 +33,8 @@ class TcpStream {
   void readExact(char* out, size_t count, int timeout_ms);
   /// Reads up to and without the next '\n' (and a '\r' before it).
   std::string readLine(int timeout_ms);
+  /// True when bytes can be read within `timeout_ms` (or the peer closed: the read then says so).
+  bool readable(int timeout_ms) const;
   /// Shuts the socket down so a blocked read returns (Closed). Thread safe.
   void abort();
   const std::string& what() const { return what_; }
@@ -86,6 +88,8 @@ class YarpConnection {
   void reverse();
   /// Reads the next streamed message (after reverse()) within `timeout_ms`, and acks it.
   YarpMessage readStreamed(int timeout_ms);
+  /// True when a streamed message (or the close) is waiting.
+  bool hasData(int timeout_ms = 0) const { return stream_.readable(timeout_ms); }
   /// Says goodbye ('q') and closes. Safe to call twice.
   void close();
   /// Unblocks a read from another thread (the reader gets Closed). Thread safe.

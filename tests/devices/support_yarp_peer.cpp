@@ -6,6 +6,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -197,6 +198,8 @@ void PeerListener::acceptLoop() {
     if (::poll(&p, 1, 20) <= 0) continue;
     const int fd = ::accept(listenFd_, nullptr, nullptr);
     if (fd < 0) continue;
+    const int one = 1;
+    setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);  // reply and ack go out at once
     std::lock_guard lock(mutex_);
     if (stop_.load()) {
       ::close(fd);
