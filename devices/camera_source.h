@@ -110,9 +110,11 @@ class CameraSource : public LiveSource {
   void startWorker(QObject* worker) override;
   void reconnectWorker(QObject* worker) override;
   void stopWorker(QObject* worker) override;
+  /// Publishes a processed image: the 64 cells, face_detected, face events (camera thread;
+  /// also used by cameras with their own worker, e.g. YARP's).
+  void onFrame(const CameraFrame& frame);
 
  private:
-  void onFrame(const CameraFrame& frame);  // camera thread
 
   const CameraConfig config_;  // immutable
   mutable std::mutex frameMutex_;
