@@ -8,6 +8,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/options.h"
+#include "app/cli/run_options.h"
 #include "app/runtime/device_sources.h"
 #include "app/runtime/experiment.h"
 #include "app/runtime/outcome.h"
@@ -18,7 +19,8 @@ namespace {
 const char* kUsage =
     "Usage: eiha run [--condition stm|truncated|none|FILE.json] [--minutes M] [--seed S]\n"
     "                [--perception truth|real] [--db FILE] [--events FILE.csv]\n"
-    "                [--partner teacher|naive] [--robot icub|fast] [--real-time] [--keep-going]";
+    "                [--partner teacher|naive] [--robot icub|fast|yarp://NAMESERVER[/PREFIX]]\n"
+    "                [--robot-camera PORT|none] [--yarp-dialect 3|4] [--real-time] [--keep-going]";
 
 // ---- Options: declared here, in one place. Real device sources add their flags
 // ---- to declareOptions() and build their FrameSource objects in extraSources().
@@ -29,7 +31,8 @@ void declareOptions(Options& options) {
       .value("perception", "truth: face/beat/gaze from the simulation; real: Haar detector on the rendered camera",
              "truth")
       .value("partner", "simulated partner: teacher (the paper's trained teacher) or naive", "teacher")
-      .value("robot", "robot timing: icub (the original's durations) or fast", "icub")
+      .value("robot", "robot: icub or fast (simulated, the timing profile), or yarp://NAMESERVER[/PREFIX] (the real iCub)",
+             "icub")
       .value("db", "record the trial into this study database (SQLite)")
       .flag("real-time", "pace the trial with the wall clock (10 Hz) instead of running as fast as possible")
       .value("events", "write every trial event to this CSV file (t_ms,kind,value,detail)")
@@ -39,6 +42,7 @@ void declareOptions(Options& options) {
       .value("eye-tracker", "real eye tracker: pupil://HOST[:PORT] (Pupil Capture, attention)")
       .value("gaze-csv", "replayed eye tracker: Pupil Player gaze_positions.csv[,SCENE_VIDEO] (attention)")
       .value("drum", "real drum: midi:PORT_NAME, audio:DEVICE or file:PATH (beat_detected)");
+  declareYarpOptions(options);
 }
 
 /// The real devices of this run (null when none); they send trial markers to the eye tracker.
@@ -49,6 +53,7 @@ std::weak_ptr<eiha::app::DeviceSources> g_devices;
 std::vector<std::shared_ptr<eiha::devices::FrameSource>> extraSources(const Options& options) {
   eiha::app::DeviceSourceSpec spec{options.optional("camera"), options.optional("eye-tracker"),
                                    options.optional("gaze-csv"), options.optional("drum")};
+  addYarpDevices(options, spec);
   if (!spec.any()) return {};
   std::shared_ptr<eiha::app::DeviceSources> devices;
   try {
@@ -102,9 +107,13 @@ int runCommand(const std::vector<std::string>& args) {
   eiha::app::SimulatedTrialConfig config = eiha::app::trialConfigFor(
       options.get("condition"), static_cast<uint64_t>(seed), minutes, perceptionOf(options.get("perception")));
   config.partner.profile = partnerProfileOption(options);
-  config.robotProfile = robotProfileOption(options);
+  config.robotProfile = robotProfileOrReal(options);
   config.extraSources = extraSources(options);
-  config.realTime = options.has("real-time") || !config.extraSources.empty();
+  config.realTime = options.has("real-time") || !config.extraSources.empty();  // a real robot: real time only
+  if (auto devices = g_devices.lock(); devices && devices->robotBody()) {
+    confirmAndMoveToRest(*devices->robotBody(), std::cin, std::cout);
+    config.robotBody = eiha::app::DeviceSources::sharedRobotBody(devices);
+  }
   config.stopWhenBothLearned = !options.has("keep-going");
   std::unique_ptr<EventCsvWriter> eventCsv;
   std::vector<eiha::app::TrialObserver*> observers;

@@ -1,7 +1,9 @@
 #include "app/cli/run_options.h"
 
+#include <chrono>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 namespace eiha::cli {
 
@@ -49,6 +51,58 @@ eiha::app::ExperimentConfig experimentConfigFrom(const Options& options, const R
   config.partner.profile = partnerProfileOption(options);
   config.robotProfile = robotProfileOption(options);
   return config;
+}
+
+void declareYarpOptions(Options& options) {
+  options.value("robot-camera", "with --robot yarp://...: the eye camera's YARP port (default <prefix>/cam/left; none = simulated)")
+      .value("yarp-dialect", "YARP wire dialect of the robot: 3 (YARP 3.x, what iCubs run) or 4", "3");
+}
+
+bool realRobotSelected(const Options& options) { return eiha::app::isYarpRobotSpec(options.get("robot")); }
+
+std::string robotProfileOrReal(const Options& options) { return realRobotSelected(options) ? "icub" : robotProfileOption(options); }
+
+void addYarpDevices(const Options& options, eiha::app::DeviceSourceSpec& spec) {
+  namespace y = eiha::devices::yarp;
+  const auto camera = options.optional("robot-camera");
+  if (!realRobotSelected(options)) {
+    if (camera) throw UsageError("--robot-camera needs --robot yarp://NAMESERVER[/ROBOT_PREFIX]");
+    return;
+  }
+  try {
+    const y::YarpDialect dialect = y::parseDialect(options.get("yarp-dialect"));
+    spec.robot = eiha::app::parseYarpRobotSpec(options.get("robot"), dialect);
+    if (camera && *camera == "none") return;
+    y::YarpCameraConfig cameraConfig;
+    cameraConfig.nameServer = spec.robot->nameServer;
+    cameraConfig.dialect = dialect;
+    cameraConfig.port = camera.value_or(spec.robot->robotPrefix + "/cam/left");
+    if (cameraConfig.port.empty() || cameraConfig.port[0] != '/')
+      throw std::invalid_argument("--robot-camera '" + cameraConfig.port + "': a YARP port name starts with /");
+    spec.robotCamera = cameraConfig;
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+}
+
+void confirmAndMoveToRest(eiha::devices::yarp::YarpRobotBody& body, std::istream& in, std::ostream& out) {
+  using eiha::devices::DeviceState;
+  const auto& config = body.config();
+  out << "Connecting to " << config.robotPrefix << " via " << config.nameServer.text() << " (YARP "
+      << eiha::devices::yarp::dialectName(config.dialect) << ".x)...\n";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  while (body.state() != DeviceState::Live && body.state() != DeviceState::Lost && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (body.state() != DeviceState::Live) throw std::runtime_error("the robot is not reachable: " + body.lastReason());
+  out << "The robot will move to the rest pose at " << config.restSpeed_deg_s << " deg/s. Clear the space around it.\n"
+      << "Move now? [y/N] " << std::flush;
+  std::string answer;
+  std::getline(in, answer);
+  if (answer != "y" && answer != "yes") throw std::runtime_error("the robot was not moved (answer '" + answer + "'); no trial run");
+  body.moveToRest();
+  while (!body.actionFinished()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (body.state() != DeviceState::Live) throw std::runtime_error("the robot was lost on its way to the rest pose: " + body.lastReason());
+  out << "At the rest pose.\n";
 }
 
 void printTrialProgress(int done, int total) {

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
 #include "app/cli/options.h"
+#include "app/runtime/device_sources.h"
 #include "app/runtime/experiment.h"
 
 namespace eiha::cli {
@@ -22,6 +24,21 @@ void declareRunOptions(Options& options, const RunOptionSet& set);
 /// Reads the shared options into an experiment configuration; UsageError naming the option
 /// and the value for anything out of range.
 eiha::app::ExperimentConfig experimentConfigFrom(const Options& options, const RunOptionSet& set);
+
+/// The real iCub over YARP: --robot-camera PORT and --yarp-dialect 3|4 (--robot itself is
+/// declared with the timing profiles: icub | fast | yarp://NAMESERVER[/ROBOT_PREFIX]).
+void declareYarpOptions(Options& options);
+/// True when --robot selects the real robot (yarp://...).
+bool realRobotSelected(const Options& options);
+/// The timing profile for the simulated body: --robot's, or icub with a real robot.
+std::string robotProfileOrReal(const Options& options);
+/// Adds the body and the eye camera of --robot yarp://... (camera <prefix>/cam/left unless
+/// --robot-camera names another port, or none) to `spec`; UsageError naming the option.
+void addYarpDevices(const Options& options, eiha::app::DeviceSourceSpec& spec);
+/// Waits for the robot to be live, asks on `in` / `out` to confirm the first move and moves it
+/// to the rest pose at its low speed, waiting until it arrived. std::runtime_error with the
+/// reason when the robot is not reachable or the researcher declines.
+void confirmAndMoveToRest(eiha::devices::yarp::YarpRobotBody& body, std::istream& in, std::ostream& out);
 
 /// "a,b,,c" -> {"a", "b", "c"}.
 std::vector<std::string> splitList(const std::string& text);

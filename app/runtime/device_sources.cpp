@@ -75,6 +75,32 @@ eiha::devices::DrumConfig parseDrumSpec(const std::string& text) {
   return config;
 }
 
+bool isYarpRobotSpec(const std::string& text) { return text.rfind("yarp://", 0) == 0; }
+
+eiha::devices::yarp::YarpRobotConfig parseYarpRobotSpec(const std::string& text, eiha::devices::yarp::YarpDialect dialect) {
+  namespace y = eiha::devices::yarp;
+  if (!isYarpRobotSpec(text)) throw std::invalid_argument("--robot '" + text + "': expected yarp://NAMESERVER[/ROBOT_PREFIX]");
+  y::YarpRobotConfig config;
+  config.dialect = dialect;
+  const std::string rest = text.substr(7);
+  const size_t slash = rest.find('/');
+  const std::string server = rest.substr(0, slash);
+  if (slash != std::string::npos) {
+    config.robotPrefix = rest.substr(slash);
+    while (config.robotPrefix.size() > 1 && config.robotPrefix.back() == '/') config.robotPrefix.pop_back();
+    if (config.robotPrefix == "/") config.robotPrefix = "/icub";
+  }
+  if (!server.empty()) {
+    config.nameServer = y::parseNameServerAddress(server);
+  } else if (const auto fromFile = y::nameServerFromConfig()) {
+    config.nameServer = *fromFile;
+  } else {
+    throw std::invalid_argument("--robot '" + text + "': no name server given and no " + y::yarpConfigDirectory() +
+                                "/yarp.conf (give yarp://HOST[:PORT])");
+  }
+  return config;
+}
+
 /// Trial start/stop and robot actions as Pupil annotations.
 class DeviceSources::MarkerObserver : public TrialObserver {
  public:
@@ -113,6 +139,13 @@ DeviceSources::DeviceSources(const DeviceSourceSpec& spec) {
   if (spec.gazeCsv)
     manager_->add(std::make_unique<eiha::devices::GazeCsvReplaySource>(parseGazeCsvSpec(*spec.gazeCsv)));
   if (spec.drum) manager_->add(std::make_unique<eiha::devices::DrumSource>(parseDrumSpec(*spec.drum)));
+  if (spec.camera && spec.robotCamera) throw std::invalid_argument("give either --camera or --robot-camera, not both");
+  if (spec.robot) {
+    auto body = std::make_unique<eiha::devices::yarp::YarpRobotBody>(*spec.robot, eiha::devices::ActionLibrary::load());
+    robot_ = body.get();
+    manager_->add(std::move(body));
+  }
+  if (spec.robotCamera) manager_->add(std::make_unique<eiha::devices::yarp::YarpCamera>(*spec.robotCamera));
   markers_ = std::make_unique<MarkerObserver>(pupil_);
   manager_->start(eiha::devices::SessionClock());
 }
@@ -134,6 +167,11 @@ std::vector<std::shared_ptr<eiha::devices::FrameSource>> DeviceSources::sharedFr
   std::vector<std::shared_ptr<eiha::devices::FrameSource>> result;
   for (eiha::devices::LiveSource* source : devices->manager_->sources()) result.emplace_back(devices, source);
   return result;
+}
+
+std::shared_ptr<eiha::devices::RobotBody> DeviceSources::sharedRobotBody(const std::shared_ptr<DeviceSources>& devices) {
+  if (!devices || !devices->robot_) return nullptr;
+  return {devices, devices->robot_};
 }
 
 TrialObserver* DeviceSources::markerObserver() { return markers_.get(); }

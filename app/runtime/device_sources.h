@@ -12,6 +12,9 @@
 #include "devices/frame_source.h"
 #include "devices/gaze_csv_replay.h"
 #include "devices/pupil_source.h"
+#include "devices/robot_body.h"
+#include "devices/yarp/yarp_camera.h"
+#include "devices/yarp/yarp_robot_body.h"
 
 namespace eiha::app {
 
@@ -21,9 +24,11 @@ struct DeviceSourceSpec {
   std::optional<std::string> eyeTracker;  ///< "pupil://HOST[:PORT]" (port 50020 by default)
   std::optional<std::string> gazeCsv;     ///< "gaze_positions.csv[,SCENE_VIDEO]"
   std::optional<std::string> drum;        ///< "midi:PORT_NAME", "audio:DEVICE" ("audio:" = default), "file:PATH"
+  std::optional<eiha::devices::yarp::YarpRobotConfig> robot;         ///< the real iCub's body over YARP
+  std::optional<eiha::devices::yarp::YarpCameraConfig> robotCamera;  ///< its eye camera over YARP
   bool realTimeFiles = true;              ///< camera files play at their own frame rate (else as fast as possible)
   bool loopFiles = true;                  ///< camera files start again at their end
-  bool any() const { return camera || eyeTracker || gazeCsv || drum; }
+  bool any() const { return camera || eyeTracker || gazeCsv || drum || robot || robotCamera; }
 };
 
 /// Parsers of the CLI strings; std::invalid_argument naming the string when malformed.
@@ -31,6 +36,12 @@ eiha::devices::CameraConfig parseCameraSpec(const std::string& text);
 eiha::devices::PupilConfig parsePupilSpec(const std::string& text);
 eiha::devices::GazeReplayConfig parseGazeCsvSpec(const std::string& text);
 eiha::devices::DrumConfig parseDrumSpec(const std::string& text);
+/// "yarp://[HOST[:PORT]][/ROBOT_PREFIX]" (prefix /icub by default; no host = the name server
+/// of YARP's configuration file, yarp.conf) in `dialect`.
+eiha::devices::yarp::YarpRobotConfig parseYarpRobotSpec(const std::string& text,
+                                                        eiha::devices::yarp::YarpDialect dialect);
+/// True when `text` selects the real robot ("yarp://...").
+bool isYarpRobotSpec(const std::string& text);
 
 /// The live devices of one trial, started, with the device manager that
 /// keeps reconnecting them. frameSources() go into the trial's extra sources
@@ -53,6 +64,10 @@ class DeviceSources {
   /// Sends annotations to the eye tracker (no-op without a Pupil eye tracker). Not owned by the caller.
   TrialObserver* markerObserver();
   eiha::devices::DeviceManager& manager() { return *manager_; }
+  /// The real robot's body (null without --robot yarp://...); owned by manager().
+  eiha::devices::yarp::YarpRobotBody* robotBody() const { return robot_; }
+  /// A handle on the body that shares ownership of `devices` (null without a real robot).
+  static std::shared_ptr<eiha::devices::RobotBody> sharedRobotBody(const std::shared_ptr<DeviceSources>& devices);
   /// "camera=live, eye-tracker=lost (reason)..." for logs and the CLI.
   std::string stateSummary() const;
 
@@ -60,6 +75,7 @@ class DeviceSources {
   class MarkerObserver;
   std::unique_ptr<eiha::devices::DeviceManager> manager_;
   eiha::devices::PupilSource* pupil_ = nullptr;  // owned by manager_
+  eiha::devices::yarp::YarpRobotBody* robot_ = nullptr;  // owned by manager_
   std::unique_ptr<MarkerObserver> markers_;
 };
 

@@ -22,6 +22,8 @@ SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(
   if (config_.parameters.frameRate_hz != 10.0)
     throw std::invalid_argument("simulated trial: the simulation runs at 10 Hz (frame_rate_hz is " +
                                 std::to_string(config_.parameters.frameRate_hz) + ")");
+  if (config_.robotBody && !config_.realTime)
+    throw std::invalid_argument("a trial on a real robot runs in real time only");
   agent_ = std::make_unique<eiha::core::Agent>(config_.parameters, eiha::core::deriveSeed(config_.seed, 0));
   world_ = std::make_unique<eiha::devices::SimulatedWorld>(eiha::devices::ActionLibrary::loadProfile(config_.robotProfile), config_.partner,
                                                            config_.sensors, eiha::core::deriveSeed(config_.seed, 1));
@@ -45,6 +47,7 @@ SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(
   for (const auto& source : config_.extraSources) extra.append(QString::fromStdString(source->name()));
   sources["extra"] = extra;
   sources["real_time"] = config_.realTime;
+  if (config_.robotBody) sources["robot"] = "real";
   info_.sourcesJson = compact(sources);
   info_.notes = config_.notes;
 }
@@ -84,12 +87,13 @@ bool SimulatedTrial::stepFrame() {
   for (const auto& e : scratch_) publish(e);
 
   // The agent.
-  const bool idle = world_->robot().actionFinished();
+  const bool idle = body().actionFinished();
   const std::optional<eiha::core::ActionId> chosen = agent_->step(frame_values_, idle);
   for (TrialObserver* o : observers_) o->agentStepped(agent_->snapshot());
   if (chosen) {
     scratch_.clear();
     world_->startAction(t, *chosen, scratch_);
+    if (config_.robotBody) config_.robotBody->execute(*chosen);
     for (const auto& e : scratch_) publish(e);
   }
   // Camera images: a real source's images replace the rendered ones of the same kind.

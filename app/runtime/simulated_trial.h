@@ -17,6 +17,7 @@
 #include "core/analysis/turn_analysis.h"
 #include "core/engine_parameters.h"
 #include "devices/frame_source.h"
+#include "devices/robot_body.h"
 #include "devices/sim_world.h"
 
 namespace eiha::app {
@@ -36,6 +37,10 @@ struct SimulatedTrialConfig {
   /// Real sources (camera, eye tracker, drum): sampled after the simulation each
   /// frame, so their variables override the simulated ones.
   std::vector<std::shared_ptr<eiha::devices::FrameSource>> extraSources;
+  /// A real robot body (the iCub over YARP): the agent's actions also go to it and the agent
+  /// waits for it (not for the simulated body). Requires realTime. Its joint variables and
+  /// device_lost come through extraSources.
+  std::shared_ptr<eiha::devices::RobotBody> robotBody;
   /// runToEnd() paces frames with the wall clock (10 Hz) instead of running as fast as possible.
   bool realTime = false;
   std::string study = "simulation";
@@ -104,8 +109,12 @@ class SimulatedTrial {
   std::optional<cv::Point2d> gazePoint() const { return world_->sceneGeometry().gaze; }
   std::optional<cv::Rect> robotFaceBox() const { return world_->sceneGeometry().robotFaceBox; }
   /// 38 joint angles, degrees, SensorLayout joint order.
-  std::vector<double> jointAngles_deg() const { return world_->robot().jointAngles_deg(); }
-  std::optional<eiha::core::ActionId> currentAction() const { return world_->robot().currentAction(); }
+  std::vector<double> jointAngles_deg() const { return body().jointAngles_deg(); }
+  std::optional<eiha::core::ActionId> currentAction() const { return body().currentAction(); }
+  /// The body the agent drives: the real robot when there is one, else the simulated iCub.
+  const eiha::devices::RobotBody& body() const {
+    return config_.robotBody ? *config_.robotBody : static_cast<const eiha::devices::RobotBody&>(world_->robot());
+  }
 
  private:
   void publish(const eiha::core::TrialEvent& event);

@@ -102,7 +102,8 @@ TcpStream::TcpStream(const std::string& host, int port, int timeout_ms, const st
   hints.ai_family = AF_INET;
   hints.ai_socktype = SOCK_STREAM;
   addrinfo* found = nullptr;
-  const std::string where = what + " at " + host + ":" + std::to_string(port);
+  const std::string address = host + ":" + std::to_string(port);
+  const std::string where = what.find(address) == std::string::npos ? what + " at " + address : what;
   if (getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found) != 0 || !found)
     throw YarpError(YarpError::Kind::Unreachable, where + ": unknown host");
   fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
