@@ -1,9 +1,7 @@
 #include "app/cli/run_options.h"
 
-#include <chrono>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 namespace eiha::cli {
 
@@ -86,22 +84,16 @@ void addYarpDevices(const Options& options, eiha::app::DeviceSourceSpec& spec) {
 }
 
 void confirmAndMoveToRest(eiha::devices::yarp::YarpRobotBody& body, std::istream& in, std::ostream& out) {
-  using eiha::devices::DeviceState;
   const auto& config = body.config();
   out << "Connecting to " << config.robotPrefix << " via " << config.nameServer.text() << " (YARP "
       << eiha::devices::yarp::dialectName(config.dialect) << ".x)...\n";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
-  while (body.state() != DeviceState::Live && body.state() != DeviceState::Lost && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  if (body.state() != DeviceState::Live) throw std::runtime_error("the robot is not reachable: " + body.lastReason());
+  eiha::app::waitForRobot(body);
   out << "The robot will move to the rest pose at " << config.restSpeed_deg_s << " deg/s. Clear the space around it.\n"
       << "Move now? [y/N] " << std::flush;
   std::string answer;
   std::getline(in, answer);
   if (answer != "y" && answer != "yes") throw std::runtime_error("the robot was not moved (answer '" + answer + "'); no trial run");
-  body.moveToRest();
-  while (!body.actionFinished()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  if (body.state() != DeviceState::Live) throw std::runtime_error("the robot was lost on its way to the rest pose: " + body.lastReason());
+  eiha::app::moveRobotToRest(body);
   out << "At the rest pose.\n";
 }
 

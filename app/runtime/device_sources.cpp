@@ -1,6 +1,8 @@
 #include "app/runtime/device_sources.h"
 
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include <QCoreApplication>
 
@@ -73,6 +75,23 @@ eiha::devices::DrumConfig parseDrumSpec(const std::string& text) {
   }
   config.name = name;
   return config;
+}
+
+void waitForRobot(const eiha::devices::yarp::YarpRobotBody& body, int timeout_ms) {
+  using eiha::devices::DeviceState;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (body.state() != DeviceState::Live && body.state() != DeviceState::Lost && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (body.state() != DeviceState::Live)
+    throw std::runtime_error("the robot " + body.config().robotPrefix + " at " + body.config().nameServer.text() +
+                             " is not reachable: " + body.lastReason());
+}
+
+void moveRobotToRest(eiha::devices::yarp::YarpRobotBody& body) {
+  body.moveToRest();
+  while (!body.actionFinished()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (body.state() != eiha::devices::DeviceState::Live)
+    throw std::runtime_error("the robot was lost on its way to the rest pose: " + body.lastReason());
 }
 
 bool isYarpRobotSpec(const std::string& text) { return text.rfind("yarp://", 0) == 0; }

@@ -79,6 +79,13 @@ class DeviceSources {
   std::unique_ptr<MarkerObserver> markers_;
 };
 
+/// Blocks until the real robot is live (std::runtime_error with its reason when it is lost or
+/// not live after `timeout_ms`).
+void waitForRobot(const eiha::devices::yarp::YarpRobotBody& body, int timeout_ms = 15000);
+/// The first command of a trial, once the researcher confirmed: moves to the rest pose at the
+/// body's low speed and blocks until it arrived (std::runtime_error when the robot is lost).
+void moveRobotToRest(eiha::devices::yarp::YarpRobotBody& body);
+
 /// Creates a QCoreApplication if the process has none (Qt Multimedia and the
 /// device threads need one). Call on the main thread.
 void ensureQtApplication();

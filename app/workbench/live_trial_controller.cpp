@@ -1,5 +1,7 @@
 #include "app/workbench/live_trial_controller.h"
 
+#include <QMessageBox>
+
 #include "app/workbench/live_trial_worker.h"
 #include "app/workbench/run_page.h"
 #include "app/workbench/trial_controls.h"
@@ -48,6 +50,8 @@ LiveTrialController::LiveTrialController(RunPage* page, widgets::DeviceStatusStr
   connect(page_->setup(), &TrialSetupPanel::validityChanged, controls, &TrialControls::setStartAllowed);
   controls->setStartAllowed(page_->setup()->isValid());
   connect(page_->setup(), &TrialSetupPanel::realSourcesChanged, controls, &TrialControls::setRealTimeOnly);
+  connect(page_, &RunPage::emergencyStopRequested, this,
+          [this] { QMetaObject::invokeMethod(worker_, &LiveTrialWorker::emergencyStop, Qt::QueuedConnection); });
   controls->setRealTimeOnly(page_->setup()->usesRealSources());
 }
 
@@ -58,10 +62,22 @@ LiveTrialController::~LiveTrialController() {
   thread_.wait();
 }
 
+bool LiveTrialController::confirmRestMove(const eiha::devices::yarp::YarpRobotConfig& robot) {
+  const auto answer = QMessageBox::question(
+      page_, tr("Move the robot"),
+      tr("The trial starts by moving %1 (via %2) to the rest pose at %3 deg/s.\n\nClear the space around the robot. "
+         "Esc stops every part at any time.\n\nMove the robot now?")
+          .arg(QString::fromStdString(robot.robotPrefix), QString::fromStdString(robot.nameServer.text()))
+          .arg(robot.restSpeed_deg_s),
+      QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+  return answer == QMessageBox::Yes;
+}
+
 void LiveTrialController::start() {
   if (running_) return;
   const std::optional<TrialRequest> request = page_->setup()->request();
   if (!request) return;
+  if (request->devices.robot && !confirmRestMove(*request->devices.robot)) return;
   page_->setup()->saveSettings();
   page_->clearViews();
   stepsShown_ = 0;

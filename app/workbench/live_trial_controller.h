@@ -58,6 +58,8 @@ class LiveTrialController : public QObject {
   void trialFailed(const QString& message);
 
  private:
+  /// Asks the researcher to confirm the real robot's first move (to the rest pose); false = cancelled.
+  bool confirmRestMove(const eiha::devices::yarp::YarpRobotConfig& robot);
   void drain();
   void setRunning(bool running);
 

@@ -121,6 +121,12 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
       config.realTime = true;
       speed = 1.0;  // real devices run in real time
     }
+    if (devices_ && devices_->robotBody()) {
+      // The researcher confirmed the first move when starting: to the rest pose, slowly.
+      waitForRobot(*devices_->robotBody());
+      moveRobotToRest(*devices_->robotBody());
+      config.robotBody = std::shared_ptr<eiha::devices::RobotBody>(devices_->robotBody(), [](eiha::devices::RobotBody*) {});
+    }
     trial_ = std::make_unique<SimulatedTrial>(config);
     feed_ = std::make_unique<Feed>(*this);
     recorder_ = makeTrialRecorder(request.databasePath.toStdString());
@@ -158,6 +164,10 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
   }
   emit started(recording_ && recording_->trialId() ? *recording_->trialId() : -1);
   scheduleNext();
+}
+
+void LiveTrialWorker::emergencyStop() {
+  if (devices_ && devices_->robotBody()) devices_->robotBody()->emergencyStop();
 }
 
 void LiveTrialWorker::startDevices(const TrialRequest& request) {

@@ -66,6 +66,8 @@ class LiveTrialWorker : public QObject {
   void stop();
   /// Ends the trial now as "aborted" (window closed mid-trial, error), writes everything and emits finished().
   void abort();
+  /// Stops every part of the real robot and holds them (no-op without one); the trial goes on.
+  void emergencyStop();
 
  signals:
   void started(qint64 trialId);

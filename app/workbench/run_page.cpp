@@ -4,6 +4,7 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollArea>
+#include <QShortcut>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -26,6 +27,11 @@ RunPage::RunPage(QWidget* parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("runPage"));
   setDockNestingEnabled(true);
   setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
+  // Emergency stop of the real robot: Esc anywhere in the Run mode.
+  auto* emergencyStop = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+  emergencyStop->setObjectName(QStringLiteral("emergencyStopShortcut"));
+  emergencyStop->setContext(Qt::WidgetWithChildrenShortcut);
+  connect(emergencyStop, &QShortcut::activated, this, &RunPage::emergencyStopRequested);
 
   // Left: controls above the setup.
   auto* trialBox = new QWidget(this);

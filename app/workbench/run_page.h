@@ -50,6 +50,10 @@ class RunPage : public QMainWindow {
   widgets::ExperienceMapView* map() const { return map_; }
   QList<QDockWidget*> docks() const;
 
+ signals:
+  /// The emergency stop key (Esc) was pressed in Run mode: stop every part of the real robot.
+  void emergencyStopRequested();
+
  private:
   QDockWidget* addDock(QWidget* content, const QString& title, const QString& name, Qt::DockWidgetArea area);
   TrialSetupPanel* setup_;

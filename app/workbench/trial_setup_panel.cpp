@@ -15,6 +15,7 @@
 
 #include "app/runtime/parameters_json.h"
 #include "app/runtime/trial_recording.h"
+#include "app/workbench/robot_choice_widget.h"
 #include "app/workbench/workbench_settings.h"
 
 namespace eiha::app {
@@ -207,6 +208,9 @@ TrialSetupPanel::TrialSetupPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Condition"), condition_);
   form->addRow(tr("Partner"), partner_);
   form->addRow(tr("Robot timing"), robotTiming_);
+  robot_ = new RobotChoiceWidget(this);
+  connect(robot_, &RobotChoiceWidget::changed, this, &TrialSetupPanel::revalidate);
+  form->addRow(tr("Robot"), robot_);
   form->addRow(tr("Seed"), seed_);
   for (const auto& [label, row] : {std::pair{tr("Robot camera"), &robotCamera_},
                                    std::pair{tr("Eye tracker"), &eyeTracker_}, std::pair{tr("Drum"), &drum_}}) {
@@ -356,6 +360,7 @@ void TrialSetupPanel::revalidate() {
     if (!problem.isEmpty()) problems << problem;
     row->address->setStyleSheet(problem.isEmpty() ? QString() : QStringLiteral("QLineEdit { background: #ffd0d0; }"));
   }
+  if (robot_ && !robot_->problem().isEmpty()) problems << robot_->problem();
   problems_ = problems;
 
   // Mark the offending parameter rows.
@@ -375,6 +380,7 @@ void TrialSetupPanel::revalidate() {
 }
 
 bool TrialSetupPanel::usesRealSources() const {
+  if (robot_ && robot_->real()) return true;
   for (const SourceRow* row : {&robotCamera_, &eyeTracker_, &drum_})
     if (row->kind && row->choice().real) return true;
   return false;
@@ -412,9 +418,11 @@ std::optional<TrialRequest> TrialSetupPanel::request() {
       request.devices.gazeCsv = eyeTracker.address.toStdString();
   }
   if (drum.real) request.devices.drum = drum.address.toStdString();
+  robot_->addTo(request.devices, camera.real);
   QJsonObject sources{{QStringLiteral("robot_camera"), request.robotCameraSource},
                       {QStringLiteral("eye_tracker"), request.eyeTrackerSource},
-                      {QStringLiteral("drum"), request.drumSource}};
+                      {QStringLiteral("drum"), request.drumSource},
+                      {QStringLiteral("robot"), robot_->sourceText()}};
   request.partner = partner();
   request.robotProfile = robotProfile().toStdString();
   request.info.sourcesJson = QJsonDocument(sources).toJson(QJsonDocument::Compact).toStdString();
@@ -474,6 +482,7 @@ QString TrialSetupPanel::databasePath() const { return database_->text().trimmed
 void TrialSetupPanel::setSeed(uint64_t seed) { seed_->setText(QString::number(seed)); }
 
 void TrialSetupPanel::saveSettings() const {
+  robot_->saveSettings();
   WorkbenchSettings::setValue(WorkbenchSettings::Study, study_->text());
   WorkbenchSettings::setValue(WorkbenchSettings::Participant, participant_->text());
   WorkbenchSettings::setValue(WorkbenchSettings::Condition, condition());
@@ -498,6 +507,7 @@ void TrialSetupPanel::saveSettings() const {
 }
 
 void TrialSetupPanel::setLocked(bool locked) {
+  robot_->setLocked(locked);
   for (QWidget* w : std::initializer_list<QWidget*>{study_, participant_, condition_, partner_, robotTiming_, seed_,
                                                    database_, parameters_})
     w->setEnabled(!locked);

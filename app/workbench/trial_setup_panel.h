@@ -22,6 +22,8 @@ class QTreeWidgetItem;
 
 namespace eiha::app {
 
+class RobotChoiceWidget;
+
 /// Everything needed to start a trial, as the setup panel produced it.
 struct TrialRequest {
   TrialInfo info;                           ///< study, participant, condition, parameters, seed, sources
@@ -95,6 +97,8 @@ class TrialSetupPanel : public QWidget {
   /// Disables editing while a trial runs.
   void setLocked(bool locked);
   QLabel* problemLabel() const { return problemLabel_; }
+  /// The Robot row: simulated, or the real iCub over YARP.
+  RobotChoiceWidget* robotChoice() const { return robot_; }
 
  signals:
   void validityChanged(bool valid);
@@ -127,6 +131,7 @@ class TrialSetupPanel : public QWidget {
   SourceRow eyeTracker_;
   SourceRow drum_;
   bool anyRealShown_ = false;
+  RobotChoiceWidget* robot_ = nullptr;
   QTreeWidget* parameters_;
   QLabel* problemLabel_;
   std::map<QString, QTreeWidgetItem*> items_;  // by dotted name
