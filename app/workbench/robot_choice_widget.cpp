@@ -21,14 +21,16 @@ RobotChoiceWidget::RobotChoiceWidget(QWidget* parent) : QWidget(parent) {
   kind_->setObjectName(QStringLiteral("robotKindCombo"));
   kind_->addItem(tr("Simulated"), QStringLiteral("simulated"));
   kind_->addItem(tr("YARP"), QStringLiteral("yarp"));
-  kind_->setToolTip(tr("Simulated: the simulated iCub. YARP: the real iCub (or iCub_SIM) through its YARP name server; "
-                       "trials then run in real time and start with a slow move to the rest pose"));
+  kind_->setToolTip(
+      tr("Simulated: the simulated iCub. YARP: the real iCub (or iCub_SIM) through its YARP name server; "
+         "trials then run in real time and start with a slow move to the rest pose"));
   address_ = new QLineEdit(this);
   address_->setObjectName(QStringLiteral("robotAddressEdit"));
   address_->setPlaceholderText(tr("yarp://HOST[:PORT][/ROBOT_PREFIX]"));
-  address_->setToolTip(tr("The YARP name server (port 10000 by default; yarp:// alone = the one in yarp.conf) and "
-                          "the robot's port prefix (/icub by default). The eye camera is <prefix>/cam/left unless "
-                          "the Robot camera row names another source."));
+  address_->setToolTip(
+      tr("The YARP name server (port 10000 by default; yarp:// alone = the one in yarp.conf) and "
+         "the robot's port prefix (/icub by default). The eye camera is <prefix>/cam/left unless "
+         "the Robot camera row names another source."));
   dialect_ = new QComboBox(this);
   dialect_->setObjectName(QStringLiteral("robotDialectCombo"));
   dialect_->addItem(tr("YARP 3.x"), QStringLiteral("3"));
@@ -63,7 +65,7 @@ bool RobotChoiceWidget::real() const { return kind_->currentData().toString() ==
 
 eiha::devices::yarp::YarpDialect RobotChoiceWidget::dialect() const {
   return dialect_->currentData().toString() == QLatin1String("4") ? eiha::devices::yarp::YarpDialect::V4
-                                                                   : eiha::devices::yarp::YarpDialect::V3;
+                                                                  : eiha::devices::yarp::YarpDialect::V3;
 }
 
 void RobotChoiceWidget::set(bool real, const QString& address, eiha::devices::yarp::YarpDialect dialect) {
@@ -86,7 +88,9 @@ QString RobotChoiceWidget::problem() const {
   }
 }
 
-QString RobotChoiceWidget::sourceText() const { return real() ? address_->text().trimmed() : QStringLiteral("simulated"); }
+QString RobotChoiceWidget::sourceText() const {
+  return real() ? address_->text().trimmed() : QStringLiteral("simulated");
+}
 
 void RobotChoiceWidget::addTo(DeviceSourceSpec& spec, bool cameraChosenElsewhere) const {
   if (!real()) return;

@@ -21,7 +21,8 @@ class RobotChoiceWidget : public QWidget {
   /// True when the real robot is chosen.
   bool real() const;
   /// Chooses the robot (what the researcher picks and types).
-  void set(bool real, const QString& address = {}, eiha::devices::yarp::YarpDialect dialect = eiha::devices::yarp::YarpDialect::V3);
+  void set(bool real, const QString& address = {},
+           eiha::devices::yarp::YarpDialect dialect = eiha::devices::yarp::YarpDialect::V3);
   /// The problem with the address ("robot: ..."), empty when simulated or valid.
   QString problem() const;
   /// "simulated" or the address, for the trial's sources record.

@@ -16,7 +16,7 @@ constexpr int32_t kTagString = 4;
 constexpr int32_t kTagBlob = 12;
 constexpr int32_t kTagList = 256;
 constexpr int32_t kTagDict = 512;
-constexpr int32_t kMaxCount = 1 << 24;         // items in one list
+constexpr int32_t kMaxCount = 1 << 24;           // items in one list
 constexpr int32_t kMaxBytes = 64 * 1024 * 1024;  // one string or blob
 
 int32_t float64Tag(YarpDialect d) { return d == YarpDialect::V3 ? 10 : 20; }
@@ -24,13 +24,20 @@ int32_t float32Tag(YarpDialect d) { return d == YarpDialect::V3 ? 128 : 10; }
 
 int32_t tagOf(const BottleValue& v, YarpDialect d) {
   switch (v.type) {
-    case BottleValue::Type::Int32: return kTagInt32;
-    case BottleValue::Type::Int64: return kTagInt64;
-    case BottleValue::Type::Float64: return float64Tag(d);
-    case BottleValue::Type::Vocab: return kTagVocab;
-    case BottleValue::Type::String: return kTagString;
-    case BottleValue::Type::Blob: return kTagBlob;
-    case BottleValue::Type::List: return kTagList;
+    case BottleValue::Type::Int32:
+      return kTagInt32;
+    case BottleValue::Type::Int64:
+      return kTagInt64;
+    case BottleValue::Type::Float64:
+      return float64Tag(d);
+    case BottleValue::Type::Vocab:
+      return kTagVocab;
+    case BottleValue::Type::String:
+      return kTagString;
+    case BottleValue::Type::Blob:
+      return kTagBlob;
+    case BottleValue::Type::List:
+      return kTagList;
   }
   return kTagList;
 }
@@ -40,15 +47,23 @@ void encodeList(std::string& out, const std::vector<BottleValue>& items, YarpDia
 void encodeItem(std::string& out, const BottleValue& v, YarpDialect d) {
   switch (v.type) {
     case BottleValue::Type::Int32:
-    case BottleValue::Type::Vocab: appendInt32(out, static_cast<int32_t>(v.integer)); break;
-    case BottleValue::Type::Int64: appendInt64(out, v.integer); break;
-    case BottleValue::Type::Float64: appendFloat64(out, v.real); break;
+    case BottleValue::Type::Vocab:
+      appendInt32(out, static_cast<int32_t>(v.integer));
+      break;
+    case BottleValue::Type::Int64:
+      appendInt64(out, v.integer);
+      break;
+    case BottleValue::Type::Float64:
+      appendFloat64(out, v.real);
+      break;
     case BottleValue::Type::String:
     case BottleValue::Type::Blob:
       appendInt32(out, static_cast<int32_t>(v.bytes.size()));
       out += v.bytes;
       break;
-    case BottleValue::Type::List: encodeList(out, v.list, d); break;
+    case BottleValue::Type::List:
+      encodeList(out, v.list, d);
+      break;
   }
 }
 
@@ -102,15 +117,16 @@ BottleValue decodeItem(ByteInput& in, int32_t tag, YarpDialect d) {
   if (tag == kTagString || tag == kTagBlob) {
     const int32_t length = in.readInt32();
     if (length < 0 || length > kMaxBytes)
-      throw YarpError(YarpError::Kind::Malformed, "Bottle string/blob length " + std::to_string(length) + " out of range");
+      throw YarpError(YarpError::Kind::Malformed,
+                      "Bottle string/blob length " + std::to_string(length) + " out of range");
     std::string bytes(static_cast<size_t>(length), '\0');
     in.readExact(bytes.data(), bytes.size());
     if (tag == kTagString && !bytes.empty() && bytes.back() == '\0') bytes.pop_back();  // older writers add a NUL
     return tag == kTagString ? BottleValue::string(std::move(bytes)) : BottleValue::blob(std::move(bytes));
   }
   if (tag == kTagDict) throw YarpError(YarpError::Kind::Malformed, "Bottle dictionaries (tag 512) are not supported");
-  throw YarpError(YarpError::Kind::Malformed, "unknown Bottle tag " + std::to_string(tag) + " (YARP " +
-                                                  dialectName(d) + ".x dialect)");
+  throw YarpError(YarpError::Kind::Malformed,
+                  "unknown Bottle tag " + std::to_string(tag) + " (YARP " + dialectName(d) + ".x dialect)");
 }
 
 std::vector<BottleValue> decodeList(ByteInput& in, int32_t code, YarpDialect d) {
@@ -146,7 +162,8 @@ YarpDialect parseDialect(const std::string& text) {
 
 uint32_t vocab(std::string_view text) {
   uint32_t code = 0;
-  for (size_t i = 0; i < text.size() && i < 4; ++i) code |= static_cast<uint32_t>(static_cast<unsigned char>(text[i])) << (8 * i);
+  for (size_t i = 0; i < text.size() && i < 4; ++i)
+    code |= static_cast<uint32_t>(static_cast<unsigned char>(text[i])) << (8 * i);
   return code;
 }
 
@@ -211,12 +228,18 @@ double BottleValue::asDouble() const {
 std::string BottleValue::toText() const {
   switch (type) {
     case Type::Int32:
-    case Type::Int64: return std::to_string(integer);
-    case Type::Float64: return formatReal(real);
-    case Type::Vocab: return std::string(1, '[').append(vocabText(static_cast<uint32_t>(integer))).append(1, ']');
-    case Type::String: return std::string(1, '"').append(bytes).append(1, '"');
-    case Type::Blob: return "{blob " + std::to_string(bytes.size()) + " bytes}";
-    case Type::List: return std::string(1, '(').append(bottleText(list)).append(1, ')');
+    case Type::Int64:
+      return std::to_string(integer);
+    case Type::Float64:
+      return formatReal(real);
+    case Type::Vocab:
+      return std::string(1, '[').append(vocabText(static_cast<uint32_t>(integer))).append(1, ']');
+    case Type::String:
+      return std::string(1, '"').append(bytes).append(1, '"');
+    case Type::Blob:
+      return "{blob " + std::to_string(bytes.size()) + " bytes}";
+    case Type::List:
+      return std::string(1, '(').append(bottleText(list)).append(1, ')');
   }
   return {};
 }
@@ -255,8 +278,9 @@ double ByteInput::readFloat64() {
 
 void BufferInput::readExact(char* out, size_t count) {
   if (count > remaining())
-    throw YarpError(YarpError::Kind::Malformed, what_ + ": truncated (needs " + std::to_string(count) + " more bytes at offset " +
-                                                    std::to_string(used_) + ", has " + std::to_string(remaining()) + ")");
+    throw YarpError(YarpError::Kind::Malformed, what_ + ": truncated (needs " + std::to_string(count) +
+                                                    " more bytes at offset " + std::to_string(used_) + ", has " +
+                                                    std::to_string(remaining()) + ")");
   std::memcpy(out, data_.data() + used_, count);
   used_ += count;
 }
@@ -296,7 +320,8 @@ Bottle decodeBottle(std::string_view data, YarpDialect dialect, const std::strin
     throw YarpError(YarpError::Kind::Malformed, what + ": " + message);
   }
   if (input.remaining() != 0)
-    throw YarpError(YarpError::Kind::Malformed, what + ": " + std::to_string(input.remaining()) + " bytes after the Bottle");
+    throw YarpError(YarpError::Kind::Malformed,
+                    what + ": " + std::to_string(input.remaining()) + " bytes after the Bottle");
   return bottle;
 }
 

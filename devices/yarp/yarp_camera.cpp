@@ -10,8 +10,8 @@ namespace eiha::devices::yarp {
 
 namespace {
 
-constexpr uint32_t kPixelRgb = 0x626772;    // 'r' 'g' 'b'
-constexpr uint32_t kPixelBgr = 0x726762;    // 'b' 'g' 'r'
+constexpr uint32_t kPixelRgb = 0x626772;     // 'r' 'g' 'b'
+constexpr uint32_t kPixelBgr = 0x726762;     // 'b' 'g' 'r'
 constexpr uint32_t kPixelMono = 0x6F6E6F6D;  // 'm' 'o' 'n' 'o'
 
 // What CameraSource shows of this camera: the port as its source, the detector and the grid mode.
@@ -35,7 +35,8 @@ cv::Mat decodeYarpImage(std::string_view payload, YarpDialect dialect, const std
   auto bad = [&](const std::string& problem) { return YarpError(YarpError::Kind::Malformed, what + ": " + problem); };
   if (image.size() != 4 || !image[0].isVocab("mat") || image[1].type != BottleValue::Type::Vocab ||
       image[2].type != BottleValue::Type::List || image[2].list.size() != 5 || image[3].type != BottleValue::Type::Blob)
-    throw bad("not an image ([mat] [code] (depth size quantum width height) {pixels}): " + bottleText(image).substr(0, 80));
+    throw bad("not an image ([mat] [code] (depth size quantum width height) {pixels}): " +
+              bottleText(image).substr(0, 80));
   const auto code = static_cast<uint32_t>(image[1].integer);
   const auto& f = image[2].list;
   const int depth = static_cast<int>(f[0].integer), size = static_cast<int>(f[1].integer);
@@ -53,15 +54,20 @@ cv::Mat decodeYarpImage(std::string_view payload, YarpDialect dialect, const std
     throw bad("image size field " + std::to_string(size) + " and " + std::to_string(image[3].bytes.size()) +
               " pixel bytes, expected " + std::to_string(row) + " bytes per row x " + std::to_string(height) + " rows");
   // A view on the padded rows (step = row bytes), then a copy in BGR.
-  const cv::Mat rows(height, width, depth == 3 ? CV_8UC3 : CV_8UC1, const_cast<char*>(image[3].bytes.data()), static_cast<size_t>(row));
+  const cv::Mat rows(height, width, depth == 3 ? CV_8UC3 : CV_8UC1, const_cast<char*>(image[3].bytes.data()),
+                     static_cast<size_t>(row));
   cv::Mat bgr;
-  if (code == kPixelRgb) cv::cvtColor(rows, bgr, cv::COLOR_RGB2BGR);
-  else if (code == kPixelMono) cv::cvtColor(rows, bgr, cv::COLOR_GRAY2BGR);
-  else bgr = rows.clone();
+  if (code == kPixelRgb)
+    cv::cvtColor(rows, bgr, cv::COLOR_RGB2BGR);
+  else if (code == kPixelMono)
+    cv::cvtColor(rows, bgr, cv::COLOR_GRAY2BGR);
+  else
+    bgr = rows.clone();
   return bgr;
 }
 
-YarpCameraWorker::YarpCameraWorker(YarpCameraConfig config, LiveSource* sink) : config_(std::move(config)), sink_(sink) {}
+YarpCameraWorker::YarpCameraWorker(YarpCameraConfig config, LiveSource* sink)
+    : config_(std::move(config)), sink_(sink) {}
 
 YarpCameraWorker::~YarpCameraWorker() { close(); }
 
@@ -77,7 +83,8 @@ void YarpCameraWorker::open() {
   }
   try {
     names_ = std::make_unique<YarpNameClient>(config_.nameServer, config_.timeout_ms);
-    connection_ = std::make_unique<YarpConnection>(names_->query(config_.port), config_.ownName, config_.dialect, config_.timeout_ms);
+    connection_ = std::make_unique<YarpConnection>(names_->query(config_.port), config_.ownName, config_.dialect,
+                                                   config_.timeout_ms);
     connection_->reverse();
     if (config_.registerPort && !registered_) {
       names_->registerPort(config_.ownName);
@@ -119,11 +126,13 @@ void YarpCameraWorker::lose(const std::string& reason) {
 void YarpCameraWorker::poll() {
   try {
     std::optional<YarpMessage> newest;
-    while (connection_->hasData()) newest = connection_->readStreamed(config_.timeout_ms);  // keep only the newest image
+    while (connection_->hasData())
+      newest = connection_->readStreamed(config_.timeout_ms);  // keep only the newest image
     const auto now = std::chrono::steady_clock::now();
     if (!newest) {
       const auto silent_ms = std::chrono::duration_cast<std::chrono::milliseconds>(now - lastImage_).count();
-      if (silent_ms > config_.imageSilence_ms) lose("no image on " + config_.port + " for " + std::to_string(silent_ms) + " ms");
+      if (silent_ms > config_.imageSilence_ms)
+        lose("no image on " + config_.port + " for " + std::to_string(silent_ms) + " ms");
       return;
     }
     lastImage_ = now;
@@ -146,7 +155,9 @@ YarpCamera::~YarpCamera() { stop(); }
 
 QObject* YarpCamera::createWorker() {
   auto* worker = new YarpCameraWorker(config_, this);
-  connect(worker, &YarpCameraWorker::frameProcessed, this, [this](const CameraFrame& frame) { onFrame(frame); }, Qt::DirectConnection);
+  connect(
+      worker, &YarpCameraWorker::frameProcessed, this, [this](const CameraFrame& frame) { onFrame(frame); },
+      Qt::DirectConnection);
   return worker;
 }
 

@@ -23,10 +23,10 @@ struct YarpCameraConfig {
   YarpNameServerAddress nameServer{"127.0.0.1", 10000};
   std::string port = "/icub/cam/left";  ///< the robot's eye camera
   YarpDialect dialect = YarpDialect::V3;
-  std::string ownName;                  ///< connection name (default "/eiha/<pid>/cam:i")
-  bool registerPort = true;             ///< register ownName on the name server
-  int timeout_ms = 1000;                ///< name server, handshake and message read timeout
-  int imageSilence_ms = 2000;           ///< no image for this long -> lost
+  std::string ownName;         ///< connection name (default "/eiha/<pid>/cam:i")
+  bool registerPort = true;    ///< register ownName on the name server
+  int timeout_ms = 1000;       ///< name server, handshake and message read timeout
+  int imageSilence_ms = 2000;  ///< no image for this long -> lost
   int pollInterval_ms = 5;
   FaceDetectorConfig face;
   IntensityMode intensity = IntensityMode::Absolute;

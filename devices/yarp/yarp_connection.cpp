@@ -33,7 +33,8 @@ class PrefixedInput : public ByteInput {
     const size_t fromPrefix = std::min(count, prefix_.size() - used_);
     std::memcpy(out, prefix_.data() + used_, fromPrefix);
     used_ += fromPrefix;
-    if (count > fromPrefix) stream_.readExact(out + fromPrefix, count - fromPrefix, std::max(1, remaining_ms(deadline_)));
+    if (count > fromPrefix)
+      stream_.readExact(out + fromPrefix, count - fromPrefix, std::max(1, remaining_ms(deadline_)));
   }
 
  private:
@@ -89,7 +90,8 @@ std::string readMessageBody(TcpStream& stream, int timeout_ms) {
     if (length < 0) throw YarpError(YarpError::Kind::Malformed, stream.what() + ": negative block length");
     total += length;
   }
-  if (total > (256 << 20)) throw YarpError(YarpError::Kind::Malformed, stream.what() + ": message of " + std::to_string(total) + " bytes");
+  if (total > (256 << 20))
+    throw YarpError(YarpError::Kind::Malformed, stream.what() + ": message of " + std::to_string(total) + " bytes");
   std::string body(static_cast<size_t>(total), '\0');
   stream.readExact(body.data(), body.size(), std::max(1, remaining_ms(deadline)));
   return body;
@@ -121,7 +123,8 @@ TcpStream::TcpStream(const std::string& host, int port, int timeout_ms, const st
     int error = 0;
     socklen_t size = sizeof error;
     getsockopt(fd_, SOL_SOCKET, SO_ERROR, &error, &size);
-    if (rc == 1 && error == 0) rc = 0;
+    if (rc == 1 && error == 0)
+      rc = 0;
     else {
       errno = rc == 0 ? ETIMEDOUT : error;
       rc = -1;
@@ -152,7 +155,8 @@ void TcpStream::writeAll(std::string_view bytes) {
       pollfd p{fd_, POLLOUT, 0};
       if (::poll(&p, 1, 5000) <= 0) throw YarpError(YarpError::Kind::Timeout, what_ + ": cannot send");
     } else {
-      throw YarpError(YarpError::Kind::Closed, what_ + ": connection lost while sending (" + std::strerror(errno) + ")");
+      throw YarpError(YarpError::Kind::Closed,
+                      what_ + ": connection lost while sending (" + std::strerror(errno) + ")");
     }
   }
 }
@@ -172,9 +176,11 @@ void TcpStream::readExact(char* out, size_t count, int timeout_ms) {
       throw YarpError(YarpError::Kind::Closed, what_ + ": connection lost (" + std::strerror(errno) + ")");
     const int wait_ms = remaining_ms(deadline);
     pollfd p{fd_, POLLIN, 0};
-    if (wait_ms == 0 || ::poll(&p, 1, std::min(wait_ms, 100)) < 0 || (remaining_ms(deadline) == 0 && !(p.revents & POLLIN)))
-      throw YarpError(YarpError::Kind::Timeout, what_ + ": no answer within " + std::to_string(timeout_ms) + " ms" +
-                                                    (got ? " (" + std::to_string(got) + " of " + std::to_string(count) + " bytes)" : ""));
+    if (wait_ms == 0 || ::poll(&p, 1, std::min(wait_ms, 100)) < 0 ||
+        (remaining_ms(deadline) == 0 && !(p.revents & POLLIN)))
+      throw YarpError(YarpError::Kind::Timeout,
+                      what_ + ": no answer within " + std::to_string(timeout_ms) + " ms" +
+                          (got ? " (" + std::to_string(got) + " of " + std::to_string(count) + " bytes)" : ""));
   }
 }
 
@@ -238,7 +244,8 @@ std::string yarpMessage(const std::string& command, const std::string& payload) 
 
 YarpMessage parseMessageBody(std::string_view body, const std::string& what) {
   if (body.size() < 8 || body[4] != '\x7E')
-    throw YarpError(YarpError::Kind::Malformed, what + ": message without a port command (" + hex(body.substr(0, 8)) + ")");
+    throw YarpError(YarpError::Kind::Malformed,
+                    what + ": message without a port command (" + hex(body.substr(0, 8)) + ")");
   YarpMessage message;
   message.command = body[5];
   size_t used = 8;
@@ -275,7 +282,8 @@ YarpConnection::YarpConnection(const YarpContact& target, std::string ownName, Y
   std::string reply(8, '\0');
   stream_.readExact(reply.data(), 8, timeout_ms_);
   if (reply[0] != 'Y' || reply[1] != 'A' || reply[6] != 'R' || reply[7] != 'P')
-    throw YarpError(YarpError::Kind::Malformed, stream_.what() + ": bad header reply to the tcp handshake (" + hex(reply) + ")");
+    throw YarpError(YarpError::Kind::Malformed,
+                    stream_.what() + ": bad header reply to the tcp handshake (" + hex(reply) + ")");
 }
 
 YarpConnection::~YarpConnection() {
@@ -290,7 +298,8 @@ void YarpConnection::readAck(const std::string& after) {
   std::string ack(8, '\0');
   stream_.readExact(ack.data(), 8, timeout_ms_);
   if (ack != yarpAck())
-    throw YarpError(YarpError::Kind::Malformed, stream_.what() + ": expected an ack after " + after + ", got " + hex(ack));
+    throw YarpError(YarpError::Kind::Malformed,
+                    stream_.what() + ": expected an ack after " + after + ", got " + hex(ack));
 }
 
 Bottle YarpConnection::rpc(const Bottle& request) {
@@ -301,10 +310,11 @@ Bottle YarpConnection::rpc(const Bottle& request) {
     std::string rest(4, '\0');
     stream_.readExact(rest.data(), 4, timeout_ms_);
     if (first + rest == yarpAck())
-      throw YarpError(YarpError::Kind::WrongDialect,
-                      stream_.what() + " acknowledged " + bottleText(request) + " but never answered: it does not speak the YARP " +
-                          dialectName(dialect_) + ".x dialect (try the other one: --yarp-dialect " +
-                          (dialect_ == YarpDialect::V3 ? "4" : "3") + ")");
+      throw YarpError(YarpError::Kind::WrongDialect, stream_.what() + " acknowledged " + bottleText(request) +
+                                                         " but never answered: it does not speak the YARP " +
+                                                         dialectName(dialect_) +
+                                                         ".x dialect (try the other one: --yarp-dialect " +
+                                                         (dialect_ == YarpDialect::V3 ? "4" : "3") + ")");
     throw YarpError(YarpError::Kind::Malformed, stream_.what() + ": bad reply " + hex(first + rest));
   }
   PrefixedInput input(first, stream_, timeout_ms_);
@@ -313,9 +323,11 @@ Bottle YarpConnection::rpc(const Bottle& request) {
     reply = decodeBottle(input, dialect_);
   } catch (const YarpError& error) {
     if (error.kind() == YarpError::Kind::Timeout)
-      throw YarpError(YarpError::Kind::Malformed, stream_.what() + ": truncated reply to " + bottleText(request) + " (" + error.what() + ")");
+      throw YarpError(YarpError::Kind::Malformed,
+                      stream_.what() + ": truncated reply to " + bottleText(request) + " (" + error.what() + ")");
     if (error.kind() == YarpError::Kind::Malformed)
-      throw YarpError(YarpError::Kind::Malformed, stream_.what() + ": malformed reply to " + bottleText(request) + ": " + error.what());
+      throw YarpError(YarpError::Kind::Malformed,
+                      stream_.what() + ": malformed reply to " + bottleText(request) + ": " + error.what());
     throw;
   }
   readAck("the reply to " + bottleText(request));

@@ -11,9 +11,9 @@ namespace eiha::devices::yarp {
 
 /// Where a port listens, as the name server reports it.
 struct YarpContact {
-  std::string name;            ///< the port name, e.g. /icub/head/rpc:i
-  std::string host;            ///< IPv4 address or host name
-  int port = 0;                ///< TCP port
+  std::string name;  ///< the port name, e.g. /icub/head/rpc:i
+  std::string host;  ///< IPv4 address or host name
+  int port = 0;      ///< TCP port
   std::string carrier = "tcp";
   std::string address() const { return host + ":" + std::to_string(port); }
 };
@@ -59,10 +59,10 @@ std::string yarpMessage(const std::string& command, const std::string& payload);
 
 /// One message read from a connection: the port command and the payload after it.
 struct YarpMessage {
-  char command = 0;           ///< 'd', 'D', 'r', 'q', or 0 for a text command
-  std::string text;           ///< a text command ("D <seq> <time>", "/peer"), without the NUL
-  std::string payload;        ///< the bytes after the command block
-  std::optional<int> seq;     ///< envelope of "D <seq> <time>"
+  char command = 0;        ///< 'd', 'D', 'r', 'q', or 0 for a text command
+  std::string text;        ///< a text command ("D <seq> <time>", "/peer"), without the NUL
+  std::string payload;     ///< the bytes after the command block
+  std::optional<int> seq;  ///< envelope of "D <seq> <time>"
   std::optional<double> time_s;
 };
 

@@ -42,15 +42,17 @@ YarpControlBoard::YarpControlBoard(YarpNameClient& names, const std::string& rob
     } catch (const YarpError&) {
       throw error;  // neither dialect's port: the part is simply not there
     }
-    throw YarpError(YarpError::Kind::WrongDialect, rpcPort_ + " is not registered but " + otherPort + " is: the robot runs YARP " +
-                                                       dialectName(other) + ".x (use --yarp-dialect " + dialectName(other) + ")");
+    throw YarpError(YarpError::Kind::WrongDialect, rpcPort_ + " is not registered but " + otherPort +
+                                                       " is: the robot runs YARP " + dialectName(other) +
+                                                       ".x (use --yarp-dialect " + dialectName(other) + ")");
   }
   connection_ = std::make_unique<YarpConnection>(contact, ownName, dialect, timeout_ms);
 }
 
 void YarpControlBoard::checkStatus(const Bottle& reply, const Bottle& request) const {
   const std::string where = rpcPort_ + " answered " + bottleText(reply) + " to " + bottleText(request);
-  if (reply.empty()) throw YarpError(YarpError::Kind::Malformed, rpcPort_ + " sent an empty reply to " + bottleText(request));
+  if (reply.empty())
+    throw YarpError(YarpError::Kind::Malformed, rpcPort_ + " sent an empty reply to " + bottleText(request));
   if (dialect_ == YarpDialect::V3) {
     if (reply[0].isVocab("nak")) throw YarpError(YarpError::Kind::Refused, where + " (command unknown)");
     if (reply[0].isVocab("fail")) throw YarpError(YarpError::Kind::Refused, where);
@@ -59,7 +61,8 @@ void YarpControlBoard::checkStatus(const Bottle& reply, const Bottle& request) c
     return;
   }
   // 4.x: the status is a vocab, or a list holding it.
-  const BottleValue& status = reply[0].type == BottleValue::Type::List && !reply[0].list.empty() ? reply[0].list[0] : reply[0];
+  const BottleValue& status =
+      reply[0].type == BottleValue::Type::List && !reply[0].list.empty() ? reply[0].list[0] : reply[0];
   if (status.isVocab("ok")) return;
   if (status.isVocab("nak") || (status.isVocab("fail") && reply.size() == 1))
     throw YarpError(YarpError::Kind::WrongDialect, where + ": a YARP 3.x answer (use --yarp-dialect 3)");
@@ -74,8 +77,8 @@ BottleValue YarpControlBoard::get(const Bottle& request) {
   // 3.x: [is] [what] value [tsta] seq t [ok]; 4.x: status value.
   const size_t at = dialect_ == YarpDialect::V3 ? 2 : 1;
   if (reply.size() <= at || (dialect_ == YarpDialect::V3 && !reply[0].isVocab("is")))
-    throw YarpError(YarpError::Kind::Malformed, rpcPort_ + " answered " + bottleText(reply) + " to " + bottleText(request) +
-                                                    ": no value");
+    throw YarpError(YarpError::Kind::Malformed,
+                    rpcPort_ + " answered " + bottleText(reply) + " to " + bottleText(request) + ": no value");
   return reply[at];
 }
 
@@ -85,13 +88,17 @@ int YarpControlBoard::axes() {
 }
 
 void YarpControlBoard::setRefSpeed(int joint, double speed_deg_s) {
-  if (dialect_ == YarpDialect::V3) set(with(vocabs({"set", "vel"}), {V::int32(joint), V::float64(speed_deg_s)}));
-  else set(method("setTrajSpeedOneRPC", {V::int32(joint), V::float64(speed_deg_s)}));
+  if (dialect_ == YarpDialect::V3)
+    set(with(vocabs({"set", "vel"}), {V::int32(joint), V::float64(speed_deg_s)}));
+  else
+    set(method("setTrajSpeedOneRPC", {V::int32(joint), V::float64(speed_deg_s)}));
 }
 
 void YarpControlBoard::positionMove(int joint, double target_deg) {
-  if (dialect_ == YarpDialect::V3) set(with(vocabs({"set", "pos"}), {V::int32(joint), V::float64(target_deg)}));
-  else set(method("positionMoveOneRPC", {V::int32(joint), V::float64(target_deg)}));
+  if (dialect_ == YarpDialect::V3)
+    set(with(vocabs({"set", "pos"}), {V::int32(joint), V::float64(target_deg)}));
+  else
+    set(method("positionMoveOneRPC", {V::int32(joint), V::float64(target_deg)}));
 }
 
 bool YarpControlBoard::motionDone(int joint) {

@@ -20,8 +20,8 @@ std::string controlBoardRpcPort(const std::string& robotPrefix, const std::strin
 class YarpControlBoard {
  public:
   /// Looks the part up on the name server and connects as `ownName` (unique per connection).
-  YarpControlBoard(YarpNameClient& names, const std::string& robotPrefix, const std::string& part, const std::string& ownName,
-                   YarpDialect dialect, int timeout_ms);
+  YarpControlBoard(YarpNameClient& names, const std::string& robotPrefix, const std::string& part,
+                   const std::string& ownName, YarpDialect dialect, int timeout_ms);
 
   const std::string& part() const { return part_; }
   const std::string& rpcPort() const { return rpcPort_; }

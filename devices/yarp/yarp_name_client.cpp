@@ -55,7 +55,8 @@ YarpNameServerAddress parseNameServerAddress(const std::string& text) {
   if (address.host.empty()) throw std::invalid_argument("YARP name server '" + text + "': no host");
   for (char c : address.host)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-')
-      throw std::invalid_argument("YARP name server '" + text + "': '" + address.host + "' is not a host name or IPv4 address");
+      throw std::invalid_argument("YARP name server '" + text + "': '" + address.host +
+                                  "' is not a host name or IPv4 address");
   return address;
 }
 
@@ -98,7 +99,8 @@ std::optional<YarpContact> parseRegistrationLine(const std::string& line) {
   return YarpContact{t[2], t[4], *port, t[8]};
 }
 
-YarpNameClient::YarpNameClient(YarpNameServerAddress server, int timeout_ms) : server_(std::move(server)), timeout_ms_(timeout_ms) {}
+YarpNameClient::YarpNameClient(YarpNameServerAddress server, int timeout_ms)
+    : server_(std::move(server)), timeout_ms_(timeout_ms) {}
 
 std::string YarpNameClient::request(const std::string& command) {
   TcpStream stream(server_.host, server_.port, timeout_ms_, "YARP name server " + server_.text());
@@ -115,9 +117,12 @@ std::string YarpNameClient::request(const std::string& command) {
 YarpContact YarpNameClient::query(const std::string& portName) {
   const std::string line = request("query " + portName);
   if (line.empty())
-    throw YarpError(YarpError::Kind::UnknownPort, "YARP port " + portName + " is not registered on the name server " + server_.text());
+    throw YarpError(YarpError::Kind::UnknownPort,
+                    "YARP port " + portName + " is not registered on the name server " + server_.text());
   const auto contact = parseRegistrationLine(line);
-  if (!contact) throw YarpError(YarpError::Kind::Malformed, "name server " + server_.text() + ": bad registration line '" + line + "'");
+  if (!contact)
+    throw YarpError(YarpError::Kind::Malformed,
+                    "name server " + server_.text() + ": bad registration line '" + line + "'");
   return *contact;
 }
 

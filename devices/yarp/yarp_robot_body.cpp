@@ -47,12 +47,14 @@ int jointsNeeded(const std::string& part) {
 std::string checkJointLimits(const ActionBlock& block) {
   const auto& limits = eiha::core::icubJointLimits();
   for (const JointTarget& t : block.targets) {
-    if (t.joint < 0 || static_cast<size_t>(t.joint) >= limits.size()) return "joint index " + std::to_string(t.joint) + " out of range";
+    if (t.joint < 0 || static_cast<size_t>(t.joint) >= limits.size())
+      return "joint index " + std::to_string(t.joint) + " out of range";
     const auto& limit = limits[static_cast<size_t>(t.joint)];
     if (!(t.target_deg >= limit.lo_deg && t.target_deg <= limit.hi_deg))
       return limit.name + " target " + std::to_string(t.target_deg) + " deg is outside the iCub limits [" +
              std::to_string(limit.lo_deg) + ", " + std::to_string(limit.hi_deg) + "]";
-    if (!(t.speed_deg_s > 0.0)) return limit.name + " speed " + std::to_string(t.speed_deg_s) + " deg/s is not positive";
+    if (!(t.speed_deg_s > 0.0))
+      return limit.name + " speed " + std::to_string(t.speed_deg_s) + " deg/s is not positive";
   }
   return {};
 }
@@ -98,11 +100,12 @@ void YarpBodyWorker::open() {
                                                     config_.rpcTimeout_ms);
       p->axes = p->board->axes();
       if (p->axes < jointsNeeded(name))
-        throw YarpError(YarpError::Kind::Refused, p->board->rpcPort() + " has " + std::to_string(p->axes) + " joints, " +
-                                                      std::to_string(jointsNeeded(name)) + " needed");
+        throw YarpError(YarpError::Kind::Refused, p->board->rpcPort() + " has " + std::to_string(p->axes) +
+                                                      " joints, " + std::to_string(jointsNeeded(name)) + " needed");
       for (int j = 0; j < jointsNeeded(name); ++j) p->board->setPositionMode(j);
       const std::string statePort = config_.robotPrefix + "/" + name + "/state:o";
-      p->state = std::make_unique<YarpConnection>(names_->query(statePort), own + "/state:i", config_.dialect, config_.rpcTimeout_ms);
+      p->state = std::make_unique<YarpConnection>(names_->query(statePort), own + "/state:i", config_.dialect,
+                                                  config_.rpcTimeout_ms);
       p->state->reverse();
       p->lastState = Clock::now();
       axes.emplace_back(name, p->axes);
@@ -177,7 +180,8 @@ void YarpBodyWorker::stopAndHold() {
     try {
       p->board->stopAll();
       const std::vector<double> now = p->board->encoders();
-      for (int j = 0; j < static_cast<int>(now.size()) && j < jointsNeeded(p->name); ++j) p->board->positionMove(j, now[static_cast<size_t>(j)]);
+      for (int j = 0; j < static_cast<int>(now.size()) && j < jointsNeeded(p->name); ++j)
+        p->board->positionMove(j, now[static_cast<size_t>(j)]);
     } catch (const YarpError& error) {
       if (!first) first = error;  // try the other parts before reporting
     }
@@ -217,7 +221,8 @@ void YarpBodyWorker::tick() {
       } else {
         ActionBlock rest;
         const auto& pose = library_.restPose_deg();
-        for (size_t j = 0; j < pose.size(); ++j) rest.targets.push_back({static_cast<int>(j), pose[j], config_.restSpeed_deg_s});
+        for (size_t j = 0; j < pose.size(); ++j)
+          rest.targets.push_back({static_cast<int>(j), pose[j], config_.restSpeed_deg_s});
         m.blocks = {rest};
       }
       motion_ = std::move(m);
@@ -254,7 +259,8 @@ void YarpBodyWorker::startBlock() {
   const ActionBlock& block = motion_->blocks[block_];
   if (const std::string problem = checkJointLimits(block); !problem.empty()) {
     // Never command outside the limits: the action ends here, nothing of this block is sent.
-    sink_->publishEvent({now_ms(), "robot_limit", static_cast<double>(block_), detail(motion_->action, R"(,"problem":")" + problem + "\"")});
+    sink_->publishEvent({now_ms(), "robot_limit", static_cast<double>(block_),
+                         detail(motion_->action, R"(,"problem":")" + problem + "\"")});
     qCWarning(lc_yarp_body) << actionName(motion_->action).c_str() << "not sent:" << problem.c_str();
     finishMotion("refused");
     return;
@@ -349,7 +355,8 @@ void YarpRobotBody::emergencyStop() {
     std::lock_guard lock(mutex_);
     pending_.reset();
   }
-  if (auto* w = static_cast<YarpBodyWorker*>(worker())) QMetaObject::invokeMethod(w, &YarpBodyWorker::stopAll, Qt::QueuedConnection);
+  if (auto* w = static_cast<YarpBodyWorker*>(worker()))
+    QMetaObject::invokeMethod(w, &YarpBodyWorker::stopAll, Qt::QueuedConnection);
 }
 
 std::vector<std::pair<std::string, int>> YarpRobotBody::partAxes() const {

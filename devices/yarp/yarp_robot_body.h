@@ -27,11 +27,11 @@ struct YarpRobotConfig {
   /// Prefix of this process's connection names (default "/eiha/<pid>"); each connection is
   /// <ownPrefix>/<part>/rpc or <ownPrefix>/<part>/state:i.
   std::string ownPrefix;
-  bool registerPorts = true;        ///< register the connection names on the name server
-  int rpcTimeout_ms = 1000;         ///< each RPC's reply timeout
-  int pollInterval_ms = 50;         ///< motion-done polling and encoder reading period
-  int encoderSilence_ms = 1000;     ///< no encoder message on state:o for this long -> lost
-  double restSpeed_deg_s = 10.0;    ///< the low speed of the first move to the rest pose
+  bool registerPorts = true;      ///< register the connection names on the name server
+  int rpcTimeout_ms = 1000;       ///< each RPC's reply timeout
+  int pollInterval_ms = 50;       ///< motion-done polling and encoder reading period
+  int encoderSilence_ms = 1000;   ///< no encoder message on state:o for this long -> lost
+  double restSpeed_deg_s = 10.0;  ///< the low speed of the first move to the rest pose
   std::vector<std::string> parts = {"head", "torso", "left_arm", "right_arm"};
 };
 

@@ -77,7 +77,8 @@ TEST_F(YarpTrialTest, ARobotThatVanishesMidTrialIsRecordedAndTheTrialGoesOn) {
   PeerNameServer names;
   auto board = std::make_unique<PeerControlBoard>(names);
   DeviceSourceSpec spec;
-  spec.robot = parseYarpRobotSpec("yarp://127.0.0.1:" + std::to_string(names.port()), eiha::devices::yarp::YarpDialect::V3);
+  spec.robot =
+      parseYarpRobotSpec("yarp://127.0.0.1:" + std::to_string(names.port()), eiha::devices::yarp::YarpDialect::V3);
   spec.robot->rpcTimeout_ms = 300;
   spec.robot->pollInterval_ms = 10;
   auto devices = std::make_shared<DeviceSources>(spec);
@@ -108,5 +109,6 @@ TEST_F(YarpTrialTest, ARobotThatVanishesMidTrialIsRecordedAndTheTrialGoesOn) {
   EXPECT_NE(trial.info().sourcesJson.find(R"("robot":"real")"), std::string::npos) << trial.info().sourcesJson;
   // Actions the agent chose before the loss reached the robot.
   const auto requests = board->requests();
-  EXPECT_TRUE(std::any_of(requests.begin(), requests.end(), [](const std::string& r) { return r.find(": get don ") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(requests.begin(), requests.end(),
+                          [](const std::string& r) { return r.find(": get don ") != std::string::npos; }));
 }

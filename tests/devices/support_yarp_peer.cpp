@@ -165,9 +165,12 @@ std::string peerText(const std::vector<PeerItem>& items) {
   for (const PeerItem& item : items) {
     if (!first) out << ' ';
     first = false;
-    if (item.kind == PeerItem::Kind::List) out << '(' << peerText(item.list) << ')';
-    else if (item.kind == PeerItem::Kind::Vocab || item.kind == PeerItem::Kind::Text) out << item.text;
-    else out << item.number();
+    if (item.kind == PeerItem::Kind::List)
+      out << '(' << peerText(item.list) << ')';
+    else if (item.kind == PeerItem::Kind::Vocab || item.kind == PeerItem::Kind::Text)
+      out << item.text;
+    else
+      out << item.number();
   }
   return out.str();
 }
@@ -346,14 +349,16 @@ void PeerPort::serve(int fd) {
         char envelope[64];
         std::snprintf(envelope, sizeof envelope, "D %d %.5f", seq, nowSeconds());
         const std::string text(envelope);
-        const std::string commandBlock = le32(static_cast<int32_t>(text.size() + 1)) + std::string("\x7E\x00\x00\x01", 4) + text + '\0';
+        const std::string commandBlock =
+            le32(static_cast<int32_t>(text.size() + 1)) + std::string("\x7E\x00\x00\x01", 4) + text + '\0';
         const std::string data = stream_();
-        const std::string message = std::string("\x59\x41\x0A\x00\x00\x00\x52\x50\x02\x01", 10) + std::string(8, '\xFF') +
-                                    le32(static_cast<int32_t>(commandBlock.size())) + le32(static_cast<int32_t>(data.size())) +
-                                    le32(0) + commandBlock + data;
+        const std::string message = std::string("\x59\x41\x0A\x00\x00\x00\x52\x50\x02\x01", 10) +
+                                    std::string(8, '\xFF') + le32(static_cast<int32_t>(commandBlock.size())) +
+                                    le32(static_cast<int32_t>(data.size())) + le32(0) + commandBlock + data;
         if (!writeAll(fd, message)) return;
         char ack[64];
-        while (::recv(fd, ack, sizeof ack, MSG_DONTWAIT) > 0) {}  // drain the client's acks
+        while (::recv(fd, ack, sizeof ack, MSG_DONTWAIT) > 0) {
+        }  // drain the client's acks
         std::this_thread::sleep_for(std::chrono::milliseconds(streamPeriod_ms_));
       }
       return;
@@ -379,14 +384,16 @@ struct PeerControlBoard::Part {
 };
 
 PeerControlBoard::PeerControlBoard(PeerNameServer& names, bool v4, const std::string& prefix) : v4_(v4) {
-  const std::vector<std::pair<std::string, int>> parts = {{"head", 6}, {"torso", 3}, {"left_arm", 16}, {"right_arm", 16}};
+  const std::vector<std::pair<std::string, int>> parts = {
+      {"head", 6}, {"torso", 3}, {"left_arm", 16}, {"right_arm", 16}};
   for (const auto& [name, joints] : parts) {
     auto part = std::make_unique<Part>();
     Part* p = part.get();
     p->name = name;
     p->positions.assign(static_cast<size_t>(joints), 0.0);
     p->speeds.assign(static_cast<size_t>(joints), 10.0);
-    p->rpc = std::make_unique<PeerPort>([this, p](const std::string& payload, bool& ack) { return handle(*p, payload, ack); });
+    p->rpc = std::make_unique<PeerPort>(
+        [this, p](const std::string& payload, bool& ack) { return handle(*p, payload, ack); });
     p->state = std::make_unique<PeerPort>(nullptr, [this, p] { return encoderStream(*p); });
     names.add(prefix + "/" + name + (v4 ? "/nws/rpc:i" : "/rpc:i"), p->rpc->port());
     names.add(prefix + "/" + name + "/state:o", p->state->port());
@@ -471,9 +478,12 @@ std::optional<std::string> PeerControlBoard::handle(Part& part, const std::strin
     auto getter = [&](const std::string& value) { return le32(256) + le32(2) + status + value; };
     const std::string method = !r.empty() && r[0].kind == PeerItem::Kind::Text ? r[0].text : "";
     if (method.empty()) return std::nullopt;  // old vocab commands get only an ack
-    if (method == "getAxesRPC") reply = getter(le32(1) + le32(n));
-    else if (method == "checkMotionDoneOneRPC" && validJoint(1)) reply = getter(le32(9) + vocabBytes(done ? "ok" : "fail"));
-    else if (method == "getEncoderAllRPC") reply = getter(floatVector(part.positions, true));
+    if (method == "getAxesRPC")
+      reply = getter(le32(1) + le32(n));
+    else if (method == "checkMotionDoneOneRPC" && validJoint(1))
+      reply = getter(le32(9) + vocabBytes(done ? "ok" : "fail"));
+    else if (method == "getEncoderAllRPC")
+      reply = getter(floatVector(part.positions, true));
     else if (method == "positionMoveOneRPC" && validJoint(1) && r.size() == 3) {
       part.positions[joint(1)] = r[2].number();
       reply = status;
@@ -499,14 +509,14 @@ std::string PeerCamera::imageBytes(int width, int height, int quantum, bool v4) 
   const int row = (width * depth + quantum - 1) / quantum * quantum;  // padded row bytes
   const int size = row * height;
   std::string out;
-  out += le32(256) + le32(4);                       // 0: list of 4, tagged items
-  out += le32(9) + vocabBytes("mat");               // 8
-  out += le32(9) + le32(0x626772);                  // 16: pixel code rgb
-  out += le32(257) + le32(5);                       // 24: int32 list of 5
-  out += le32(depth) + le32(size);                  // 32, 36
-  out += le32((1 << 16) | quantum);                 // 40: quantum, 3.x top-is-low flag
-  out += le32(width) + le32(height);                // 44, 48
-  out += le32(12) + le32(size);                     // 52: blob
+  out += le32(256) + le32(4);                             // 0: list of 4, tagged items
+  out += le32(9) + vocabBytes("mat");                     // 8
+  out += le32(9) + le32(0x626772);                        // 16: pixel code rgb
+  out += le32(257) + le32(5);                             // 24: int32 list of 5
+  out += le32(depth) + le32(size);                        // 32, 36
+  out += le32((1 << 16) | quantum);                       // 40: quantum, 3.x top-is-low flag
+  out += le32(width) + le32(height);                      // 44, 48
+  out += le32(12) + le32(size);                           // 52: blob
   std::string pixels(static_cast<size_t>(size), '\xEE');  // padding bytes stay 0xEE
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
@@ -520,7 +530,8 @@ std::string PeerCamera::imageBytes(int width, int height, int quantum, bool v4) 
 
 PeerCamera::PeerCamera(PeerNameServer& names, int width, int height, int quantum, bool v4, const std::string& name) {
   const std::string image = imageBytes(width, height, quantum, v4);
-  port_ = std::make_unique<PeerPort>(nullptr, [image] { return image; }, 30);
+  port_ = std::make_unique<PeerPort>(
+      nullptr, [image] { return image; }, 30);
   names.add(name, port_->port());
 }
 

@@ -104,11 +104,11 @@ class PeerPort {
 
 /// How the peer control board answers (for failure tests).
 enum class BoardMode {
-  Normal,        ///< motion done as soon as the encoders reach the target (they jump there)
-  NeverDone,     ///< motion done always 0 (YARP's fakeMotionControl)
-  AckOnly,       ///< every request gets only the ack (the wrong dialect's symptom)
-  Malformed,     ///< replies start with a bad list code
-  Truncated,     ///< replies stop half way (the connection stays open)
+  Normal,     ///< motion done as soon as the encoders reach the target (they jump there)
+  NeverDone,  ///< motion done always 0 (YARP's fakeMotionControl)
+  AckOnly,    ///< every request gets only the ack (the wrong dialect's symptom)
+  Malformed,  ///< replies start with a bad list code
+  Truncated,  ///< replies stop half way (the connection stays open)
 };
 
 /// The iCub's control boards for head (6), torso (3), left_arm (16), right_arm (16) under

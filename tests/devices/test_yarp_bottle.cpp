@@ -28,7 +28,8 @@ const std::string kSetPos3 = bytes({
 });
 
 Bottle setPos3() {
-  return {BottleValue::makeVocab("set"), BottleValue::makeVocab("pos"), BottleValue::int32(3), BottleValue::float64(20.0)};
+  return {BottleValue::makeVocab("set"), BottleValue::makeVocab("pos"), BottleValue::int32(3),
+          BottleValue::float64(20.0)};
 }
 
 }  // namespace
@@ -61,15 +62,16 @@ TEST(YarpBottle, AHomogeneousListCarriesOneCodeAndUntaggedItems) {
 
 TEST(YarpBottle, StringsCarryTheirLengthAndNoNul) {
   // ("getAxesRPC"): code 256 + 4, 1 item, length 10, the characters.
-  const std::string expected = bytes({0x04, 0x01, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x0A, 0x00, 0x00, 0x00}) + "getAxesRPC";
+  const std::string expected =
+      bytes({0x04, 0x01, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x0A, 0x00, 0x00, 0x00}) + "getAxesRPC";
   EXPECT_EQ(encodeBottle({BottleValue::string("getAxesRPC")}, YarpDialect::V4), expected);
   // positionMoveOneRPC 2 -5.5 (4.x): mixed, each item tagged.
-  const std::string move = bytes({0x00, 0x01, 0x00, 0x00, 0x03, 0x00, 0x00, 0x00,  // list of 3
+  const std::string move = bytes({0x00, 0x01, 0x00, 0x00, 0x03, 0x00, 0x00, 0x00,     // list of 3
                                   0x04, 0x00, 0x00, 0x00, 0x12, 0x00, 0x00, 0x00}) +  // string, 18 characters
                            "positionMoveOneRPC" +
-                           bytes({0x01, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00,     // int32 2
-                                  0x14, 0x00, 0x00, 0x00,                             // float64 (4.x tag 20)
-                                  0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x16, 0xC0});   // -5.5 = 0xC016000000000000
+                           bytes({0x01, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00,    // int32 2
+                                  0x14, 0x00, 0x00, 0x00,                            // float64 (4.x tag 20)
+                                  0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x16, 0xC0});  // -5.5 = 0xC016000000000000
   EXPECT_EQ(encodeBottle({BottleValue::string("positionMoveOneRPC"), BottleValue::int32(2), BottleValue::float64(-5.5)},
                          YarpDialect::V4),
             move);
@@ -137,7 +139,8 @@ TEST(YarpBottle, TruncatedBytesAreMalformedAndSaySo) {
 }
 
 TEST(YarpBottle, AnUnknownTagOrADictIsMalformed) {
-  const std::string unknown = bytes({0x00, 0x01, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x63, 0x00, 0x00, 0x00, 0, 0, 0, 0});
+  const std::string unknown =
+      bytes({0x00, 0x01, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x63, 0x00, 0x00, 0x00, 0, 0, 0, 0});
   EXPECT_THROW(decodeBottle(unknown, YarpDialect::V3, "x"), YarpError);
   const std::string notList = bytes({0x07, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00});
   EXPECT_THROW(decodeBottle(notList, YarpDialect::V3, "x"), YarpError);
@@ -149,12 +152,17 @@ TEST(YarpBottle, A3xReplyReadAs4xDoesNotDecodeToWrongNumbers) {
 }
 
 TEST(YarpMessage, FramesADataCommandLikeTheReference) {
-  // 59 41 0A 00 00 00 52 50 | 02 01 FF x 8 | 08 00 00 00 2C 00 00 00 00 00 00 00 |
-  // 00 00 00 00 7E 64 00 01 | Example A.
-  const std::string expected = bytes({0x59, 0x41, 0x0A, 0x00, 0x00, 0x00, 0x52, 0x50, 0x02, 0x01, 0xFF, 0xFF, 0xFF, 0xFF,
-                                      0xFF, 0xFF, 0xFF, 0xFF, 0x08, 0x00, 0x00, 0x00, 0x2C, 0x00, 0x00, 0x00, 0x00, 0x00,
-                                      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x7E, 0x64, 0x00, 0x01}) +
-                               kSetPos3;
+  const std::string expected =
+      bytes({
+          0x59, 0x41, 0x0A, 0x00, 0x00, 0x00, 0x52, 0x50,  // 'Y' 'A', int32 10 (index length), 'R' 'P'
+          0x02, 0x01,                                      // 2 blocks, 1 reply length
+          0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,  // 8 x FF
+          0x08, 0x00, 0x00, 0x00,                          // block 1: the 8-byte port command
+          0x2C, 0x00, 0x00, 0x00,                          // block 2: the 44-byte Bottle
+          0x00, 0x00, 0x00, 0x00,                          // reply length 0
+          0x00, 0x00, 0x00, 0x00, 0x7E, 0x64, 0x00, 0x01,  // port command '~' 'd': data, reply wanted
+      }) +
+      kSetPos3;
   EXPECT_EQ(yarpMessage(portCommand('d'), encodeBottle(setPos3(), YarpDialect::V3)), expected);
 }
 
@@ -180,5 +188,6 @@ TEST(YarpMessage, ParsesAStreamEnvelope) {
 
 TEST(YarpMessage, ABodyWithoutAPortCommandIsMalformed) {
   EXPECT_THROW(parseMessageBody(bytes({1, 2, 3, 4, 5, 6, 7, 8}), "x"), YarpError);
-  EXPECT_THROW(parseMessageBody(bytes({0x40, 0, 0, 0, 0x7E, 0, 0, 1, 'D'}), "x"), YarpError);  // text longer than the body
+  EXPECT_THROW(parseMessageBody(bytes({0x40, 0, 0, 0, 0x7E, 0, 0, 1, 'D'}), "x"),
+               YarpError);  // text longer than the body
 }

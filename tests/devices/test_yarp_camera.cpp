@@ -31,8 +31,8 @@ const std::string kImage5x2 = bytes({
     0x08, 0x00, 0x01, 0x00,                          // 40: quantum 8, 3.x flag 1 in the high 16 bits
     0x05, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00,  // 44: width 5, 48: height 2
     0x0C, 0x00, 0x00, 0x00, 0x20, 0x00, 0x00, 0x00,  // 52: blob, 32 bytes
-    0, 0, 0, 1, 0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 0xEE,  // row 0
-    0, 1, 1, 1, 1, 2, 2, 1, 3, 3, 1, 4, 4, 1, 5, 0xEE,  // row 1
+    0,    0,    0,    1,    0,    1,    2,    0,    2, 3, 0, 3, 4, 0, 4, 0xEE,  // row 0
+    0,    1,    1,    1,    1,    2,    2,    1,    3, 3, 1, 4, 4, 1, 5, 0xEE,  // row 1
 });
 
 }  // namespace

@@ -78,10 +78,10 @@ bool hasEvent(const std::vector<eiha::core::TrialEvent>& events, const std::stri
 }  // namespace
 
 TEST(YarpBody, MapsTheLayoutJointsToPartsLikeTheReference) {
-  EXPECT_EQ(partJointOf(2).part, "head");          // neck yaw = head 2
-  EXPECT_EQ(partJointOf(5).joint, 5);              // vergence = head 5
-  EXPECT_EQ(partJointOf(6).part, "left_arm");      // left shoulder pitch = left_arm 0
-  EXPECT_EQ(partJointOf(13).joint, 7);             // left hand's first variable = left_arm 7
+  EXPECT_EQ(partJointOf(2).part, "head");      // neck yaw = head 2
+  EXPECT_EQ(partJointOf(5).joint, 5);          // vergence = head 5
+  EXPECT_EQ(partJointOf(6).part, "left_arm");  // left shoulder pitch = left_arm 0
+  EXPECT_EQ(partJointOf(13).joint, 7);         // left hand's first variable = left_arm 7
   EXPECT_EQ(partJointOf(37).part, "right_arm");
   EXPECT_EQ(partJointOf(37).joint, 15);
 }
@@ -102,7 +102,8 @@ TEST(YarpBody, ConnectsRegistersAndReadsTheEncoderStreams) {
   YarpRobotBody body(configFor(names), ActionLibrary::load());
   EXPECT_DOUBLE_EQ(body.jointAngles_deg()[6], -10.0);  // the rest pose until encoders come in
   ASSERT_TRUE(startedLive(body, clock));
-  const std::vector<std::pair<std::string, int>> axes = {{"head", 6}, {"torso", 3}, {"left_arm", 16}, {"right_arm", 16}};
+  const std::vector<std::pair<std::string, int>> axes = {
+      {"head", 6}, {"torso", 3}, {"left_arm", 16}, {"right_arm", 16}};
   EXPECT_EQ(body.partAxes(), axes);
   const auto registered = names.registered();
   for (const char* port : {"/eiha/test/head/rpc", "/eiha/test/head/state:i", "/eiha/test/right_arm/state:i"})
@@ -151,7 +152,8 @@ TEST(YarpBody, ABlockThatNeverReportsMotionDoneTimesOut) {
   body.execute(action("hide-face"));  // 2 blocks: about 0.6 s
   ASSERT_TRUE(waitUntil([&] { return body.actionFinished(); }, 5000));
   const auto events = sampleEvents(body);
-  EXPECT_EQ(std::count_if(events.begin(), events.end(), [](const auto& e) { return e.kind == "robot_block_timeout"; }), 2);
+  EXPECT_EQ(std::count_if(events.begin(), events.end(), [](const auto& e) { return e.kind == "robot_block_timeout"; }),
+            2);
   EXPECT_EQ(body.state(), DeviceState::Live);
 }
 
@@ -169,7 +171,9 @@ TEST(YarpBody, TheEmergencyStopStopsAndHoldsEveryPart) {
   ASSERT_TRUE(waitUntil([&] { return body.actionFinished(); }, 3000));
   const auto requests = board.requests();
   for (const char* part : {"head", "torso", "left_arm", "right_arm"})
-    EXPECT_NE(std::find(requests.begin() + static_cast<long>(before), requests.end(), std::string(part) + ": set stos"), requests.end()) << part;
+    EXPECT_NE(std::find(requests.begin() + static_cast<long>(before), requests.end(), std::string(part) + ": set stos"),
+              requests.end())
+        << part;
   EXPECT_TRUE(hasEvent(sampleEvents(body), "robot_stop"));
 }
 

@@ -35,8 +35,10 @@ class ScopedEnv {
     setenv(name, value.c_str(), 1);
   }
   ~ScopedEnv() {
-    if (old_) setenv(name_, old_->c_str(), 1);
-    else unsetenv(name_);
+    if (old_)
+      setenv(name_, old_->c_str(), 1);
+    else
+      unsetenv(name_);
   }
 
  private:
@@ -144,9 +146,14 @@ TEST(YarpConnection, AnAckWithoutAReplyIsTheWrongDialect) {
   PeerNameServer names;
   PeerControlBoard board(names);
   board.setMode(BoardMode::AckOnly);
-  YarpConnection rpc(YarpNameClient(local(names.port())).query("/icub/torso/rpc:i"), "/eiha/test/torso/rpc", YarpDialect::V3, 1000);
+  YarpConnection rpc(YarpNameClient(local(names.port())).query("/icub/torso/rpc:i"), "/eiha/test/torso/rpc",
+                     YarpDialect::V3, 1000);
   std::string message;
-  EXPECT_EQ(kindOf([&] { rpc.rpc({BottleValue::makeVocab("get"), BottleValue::makeVocab("axes")}); }, &message),
+  EXPECT_EQ(kindOf(
+                [&] {
+                  rpc.rpc({BottleValue::makeVocab("get"), BottleValue::makeVocab("axes")});
+                },
+                &message),
             YarpError::Kind::WrongDialect);
   EXPECT_NE(message.find("--yarp-dialect 4"), std::string::npos) << message;
 }
@@ -154,13 +161,22 @@ TEST(YarpConnection, AnAckWithoutAReplyIsTheWrongDialect) {
 TEST(YarpConnection, AMalformedOrTruncatedReplyIsAnError) {
   PeerNameServer names;
   PeerControlBoard board(names);
-  YarpConnection rpc(YarpNameClient(local(names.port())).query("/icub/head/rpc:i"), "/eiha/test/head/rpc", YarpDialect::V3, 300);
+  YarpConnection rpc(YarpNameClient(local(names.port())).query("/icub/head/rpc:i"), "/eiha/test/head/rpc",
+                     YarpDialect::V3, 300);
   board.setMode(BoardMode::Malformed);
-  EXPECT_EQ(kindOf([&] { rpc.rpc({BottleValue::makeVocab("get"), BottleValue::makeVocab("axes")}); }), YarpError::Kind::Malformed);
-  YarpConnection rpc2(YarpNameClient(local(names.port())).query("/icub/head/rpc:i"), "/eiha/test/head/rpc2", YarpDialect::V3, 300);
+  EXPECT_EQ(kindOf([&] {
+              rpc.rpc({BottleValue::makeVocab("get"), BottleValue::makeVocab("axes")});
+            }),
+            YarpError::Kind::Malformed);
+  YarpConnection rpc2(YarpNameClient(local(names.port())).query("/icub/head/rpc:i"), "/eiha/test/head/rpc2",
+                      YarpDialect::V3, 300);
   board.setMode(BoardMode::Truncated);
   std::string message;
-  EXPECT_EQ(kindOf([&] { rpc2.rpc({BottleValue::makeVocab("get"), BottleValue::makeVocab("axes")}); }, &message),
+  EXPECT_EQ(kindOf(
+                [&] {
+                  rpc2.rpc({BottleValue::makeVocab("get"), BottleValue::makeVocab("axes")});
+                },
+                &message),
             YarpError::Kind::Malformed);
   EXPECT_NE(message.find("truncated"), std::string::npos) << message;
 }
@@ -168,7 +184,8 @@ TEST(YarpConnection, AMalformedOrTruncatedReplyIsAnError) {
 TEST(YarpConnection, ReadsAReversedStream) {
   PeerNameServer names;
   PeerControlBoard board(names);
-  YarpConnection state(YarpNameClient(local(names.port())).query("/icub/torso/state:o"), "/eiha/test/torso/state", YarpDialect::V3, 1000);
+  YarpConnection state(YarpNameClient(local(names.port())).query("/icub/torso/state:o"), "/eiha/test/torso/state",
+                       YarpDialect::V3, 1000);
   state.reverse();
   const YarpMessage first = state.readStreamed(1000);
   const YarpMessage second = state.readStreamed(1000);
@@ -182,7 +199,8 @@ TEST(YarpConnection, ReadsAReversedStream) {
 TEST(YarpConnection, SendsItsConnectionNameAndDataWithAnAck) {
   PeerPort port(nullptr);
   {
-    YarpConnection c({"/icub/head/command:i", "127.0.0.1", port.port()}, "/eiha/77/head/command", YarpDialect::V3, 1000);
+    YarpConnection c({"/icub/head/command:i", "127.0.0.1", port.port()}, "/eiha/77/head/command", YarpDialect::V3,
+                     1000);
     c.send({BottleValue::makeVocab("ok")});  // returns only once the ack came
   }
   EXPECT_EQ(port.clientNames(), std::vector<std::string>{"/eiha/77/head/command"});
