@@ -68,7 +68,11 @@ void LiveSource::stop() {
   delete thread_;
   thread_ = nullptr;
   worker_ = nullptr;
-  state_.store(DeviceState::Stopped);
+  {
+    std::lock_guard lock(mutex_);
+    state_.store(DeviceState::Stopped);
+    lastReason_ = "stopped";
+  }
   emit stateChanged(QString::fromStdString(name_), DeviceState::Stopped, QStringLiteral("stopped"));
 }
 
@@ -86,6 +90,11 @@ SessionClock LiveSource::clock() const {
 std::string LiveSource::lastReason() const {
   std::lock_guard lock(mutex_);
   return lastReason_;
+}
+
+LiveSource::Status LiveSource::status() const {
+  std::lock_guard lock(mutex_);
+  return {state_.load(), lastReason_};
 }
 
 void LiveSource::publishValue(const std::string& variable, double value) {
@@ -108,10 +117,11 @@ void LiveSource::publishEvent(eiha::core::TrialEvent event) {
 }
 
 void LiveSource::setState(DeviceState state, const std::string& reason) {
-  const DeviceState previous = state_.exchange(state);
-  if (previous == state) return;
   {
+    // State and reason change together, under the mutex (status() reads both under it).
     std::lock_guard lock(mutex_);
+    if (state_.load() == state) return;
+    state_.store(state);
     lastReason_ = reason;
     const int64_t now = clock_.nowMs();
     const std::string detail = "{\"source\":\"" + jsonEscape(name_) + "\",\"reason\":\"" + jsonEscape(reason) + "\"}";

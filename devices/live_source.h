@@ -55,6 +55,12 @@ class LiveSource : public QObject, public FrameSource {
   SessionClock clock() const;
   /// Human-readable reason of the last state change ("no frame for 2000 ms", ...).
   std::string lastReason() const;
+  /// The state and the reason given with it, read together (never a state with another change's reason).
+  struct Status {
+    DeviceState state = DeviceState::Stopped;
+    std::string reason;
+  };
+  Status status() const;
 
   // --- called from the worker thread (thread safe) ---
   /// Sets the latest value of `variable` (one of variables()).
@@ -64,7 +70,8 @@ class LiveSource : public QObject, public FrameSource {
   void publishPulse(const std::string& variable);
   /// Queues an event for the next sample().
   void publishEvent(eiha::core::TrialEvent event);
-  /// Records a state change; Lost/Live transitions queue device_lost/device_back events.
+  /// Records a state change and its reason as one update (see status()); Lost/Live
+  /// transitions queue device_lost/device_back events.
   void setState(DeviceState state, const std::string& reason = {});
 
  signals:
@@ -86,7 +93,7 @@ class LiveSource : public QObject, public FrameSource {
  private:
   const std::string name_;                    // immutable
   const std::vector<std::string> variables_;  // immutable
-  std::atomic<DeviceState> state_{DeviceState::Stopped};
+  std::atomic<DeviceState> state_{DeviceState::Stopped};  // written under mutex_ with lastReason_
   mutable std::mutex mutex_;                     // guards the members below
   std::map<std::string, double> latest_;         // latest value per variable
   std::vector<eiha::core::TrialEvent> pending_;  // events since the last sample()
