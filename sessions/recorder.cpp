@@ -5,6 +5,7 @@
 
 #include <QFileInfo>
 #include <QUuid>
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -75,6 +76,7 @@ Recorder::Recorder(std::string databasePath, Options options)
 Recorder::~Recorder() {
   {
     std::lock_guard lock(mutex_);
+    if (!stopping_) closeDropRunLocked();
     stopping_ = true;
   }
   wake_.notify_all();
@@ -102,13 +104,43 @@ void Recorder::enqueue(Item item) {
   }
 }
 
+void Recorder::closeDropRunLocked() {
+  if (dropRun_.frames == 0) return;
+  const std::string detail = "{\"frames\":" + std::to_string(dropRun_.frames) +
+                             ",\"from_ms\":" + std::to_string(dropRun_.from_ms) +
+                             ",\"to_ms\":" + std::to_string(dropRun_.to_ms) + "}";
+  qCWarning(lc_sessions).noquote() << "recording into" << QString::fromStdString(path_) << "dropped"
+                                   << dropRun_.frames << "camera frames from" << dropRun_.from_ms << "to"
+                                   << dropRun_.to_ms << "ms: the video encoder could not keep up";
+  queue_.push_back(EventItem{{dropRun_.from_ms, "video_frames_dropped", static_cast<double>(dropRun_.frames), detail}});
+  ++enqueued_;
+  dropRun_ = DropRun{};
+}
+
 void Recorder::step(const core::AgentSnapshot& snapshot) { enqueue(StepItem{snapshot}); }
 void Recorder::event(const core::TrialEvent& event) { enqueue(EventItem{event}); }
 void Recorder::videoFrame(const std::string& kind, int64_t t_ms, VideoImage image) {
-  enqueue(VideoItem{kind, t_ms, std::move(image)});
+  std::lock_guard lock(mutex_);
+  if (stopping_) return;
+  if (pendingVideo_ >= options_.maxPendingVideoFrames) {
+    // Back-pressure without waiting: this frame is dropped and the run of drops noted.
+    if (dropRun_.frames == 0) dropRun_.from_ms = t_ms;
+    dropRun_.to_ms = t_ms;
+    ++dropRun_.frames;
+    ++stats_.videoFramesDropped;
+    return;
+  }
+  closeDropRunLocked();
+  queue_.push_back(VideoItem{kind, t_ms, std::move(image)});
+  ++enqueued_;
+  ++pendingVideo_;
 }
 void Recorder::finalExperiences(std::vector<ExperienceRow> rows) { enqueue(ExperiencesItem{std::move(rows)}); }
 void Recorder::endTrial(const TrialFinish& finish) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!stopping_) closeDropRunLocked();  // the drops before the end are recorded with the trial
+  }
   enqueue(EndItem{finish});
   wake_.notify_all();
 }
@@ -389,9 +421,12 @@ void Recorder::run() {
       }
     }
     lastCommit = std::chrono::steady_clock::now();
+    const auto videoInBatch = static_cast<size_t>(std::count_if(
+        batch.begin(), batch.end(), [](const Item& i) { return std::holds_alternative<VideoItem>(i); }));
     {
       std::lock_guard lock(mutex_);
       committed_ = std::max(committed_, target);
+      pendingVideo_ -= std::min(pendingVideo_, videoInBatch);  // written (or dropped after a failure): memory freed
     }
     done_.notify_all();
     if (stopping) {

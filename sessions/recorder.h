@@ -37,6 +37,13 @@ namespace eiha::sessions {
 /// returns the message and onFailure is called (on the recorder thread); later
 /// input is dropped.
 ///
+/// Memory is bounded by dropping camera frames, never the sensorimotor record:
+/// when the database or the video encoder cannot keep up (a trial at full speed
+/// with rendering), frames beyond Options::maxPendingVideoFrames are dropped,
+/// counted (Stats::videoFramesDropped), logged, and recorded as one event
+/// `video_frames_dropped` per run of drops (value = frames dropped; detail
+/// {"frames":N,"from_ms":T0,"to_ms":T1}) so the gap in the video is documented.
+///
 /// Thread affinity: every public method is thread safe; startTrial and flush
 /// block until the recorder thread has done the work, the others only queue.
 class Recorder {
@@ -44,6 +51,11 @@ class Recorder {
   struct Options {
     StoreOptions store;
     std::chrono::milliseconds flushInterval{500};
+    /// Back-pressure: camera frames handed over but not yet written (queued or in the
+    /// batch being encoded) are at most this many; a frame beyond it is dropped at once
+    /// (the trial's thread never waits). 60 frames of 640x480 are ~55 MB. Agent steps
+    /// and events are never dropped.
+    size_t maxPendingVideoFrames = 60;
     /// Called once, on the recorder thread, when recording stops because of an error.
     std::function<void(const std::string& message)> onFailure;
   };
@@ -51,6 +63,7 @@ class Recorder {
   /// Counts of what has been committed.
   struct Stats {
     int64_t frames = 0, neighbours = 0, events = 0, videoFrames = 0, transactions = 0;
+    int64_t videoFramesDropped = 0;  ///< camera frames refused by the back-pressure (never written)
   };
 
   /// Opens (creating or upgrading, with crash recovery) the database on the
@@ -107,6 +120,8 @@ class Recorder {
   struct Worker;
   void run();
   void enqueue(Item item);
+  /// Queues the event of the drop run in progress, if any (mutex_ held).
+  void closeDropRunLocked();
 
   const std::string path_;
   const Options options_;
@@ -127,6 +142,11 @@ class Recorder {
   std::optional<std::string> openError_;
   std::optional<std::string> failure_;
   Stats stats_;
+  size_t pendingVideo_ = 0;  // video frames queued or in the batch being written
+  /// Camera frames dropped since the last one accepted (written as one event when the run ends).
+  struct DropRun {
+    int64_t frames = 0, from_ms = 0, to_ms = 0;
+  } dropRun_;
 
   std::thread thread_;
 };

@@ -45,6 +45,15 @@ class RecorderTest : public eiha::testing::StoreTest {
                     "first session"};
 };
 
+/// A recorder thread that sleeps until the trial ends (a flush interval of an
+/// hour), so everything handed over waits in the queue, with room for 10 camera frames.
+Recorder::Options roomForTenCameraFrames() {
+  Recorder::Options options;
+  options.flushInterval = std::chrono::hours(1);
+  options.maxPendingVideoFrames = 10;
+  return options;
+}
+
 void recordSteps(Recorder& recorder, const SensorLayout& layout, int64_t from, int64_t to) {
   for (int64_t step = from; step < to; ++step) recorder.step(syntheticSnapshot(layout, step));
 }
@@ -333,4 +342,75 @@ TEST_F(RecorderTest, RecordsVideoWithFrameTimes) {
   EXPECT_EQ(video.substr(8, 3), "AVI");
   EXPECT_EQ(eiha::testing::permissions(path(files[0].path)), 0600u);
   EXPECT_EQ(eiha::testing::permissions(path("study.sqlite-media")), 0700u);
+}
+
+TEST_F(RecorderTest, BackPressureDropsCameraFramesNeverSteps) {
+  // Everything handed over waits in the queue: exactly what a recorder that
+  // cannot keep up sees. With room for 10 camera frames, frames 10..24 of 25
+  // are dropped, one run of 15 (t = 1000 + 100 i ms, i = 10..24); every step
+  // and event is kept.
+  const std::string file = path("study.sqlite");
+  int64_t trialId = 0;
+  Recorder::Stats stats;
+  {
+    Recorder recorder(file, roomForTenCameraFrames());
+    trialId = recorder.startTrial(start_, layout_);
+    for (int i = 0; i < 25; ++i) {
+      recorder.step(syntheticSnapshot(layout_, i));
+      recorder.event({i * 100, "marker", static_cast<double>(i), ""});
+      recorder.videoFrame("robot_camera", 1000 + i * 100, VideoImage{32, 24, std::vector<uint8_t>(32 * 24 * 3, 7)});
+    }
+    EXPECT_EQ(recorder.stats().videoFramesDropped, 15);  // counted at once, before anything is written
+    recorder.endTrial({"complete", "", 3500});
+    ASSERT_TRUE(recorder.flush());
+    stats = recorder.stats();
+  }
+  EXPECT_EQ(stats.frames, 25);
+  EXPECT_EQ(stats.videoFrames, 10);
+  EXPECT_EQ(stats.videoFramesDropped, 15);
+  Database db;
+  ASSERT_TRUE(db.open(file).ok());
+  EXPECT_EQ(FrameDao(db.connection()).frameCount(trialId), 25);
+  EventDao events(db.connection());
+  EXPECT_EQ(events.events(trialId, "marker").size(), 25u);
+  const auto dropped = events.events(trialId, "video_frames_dropped");
+  ASSERT_EQ(dropped.size(), 1u);
+  EXPECT_EQ(dropped[0].t_ms, 2000);
+  EXPECT_EQ(dropped[0].value, 15.0);
+  EXPECT_EQ(dropped[0].detailJson, R"({"frames":15,"from_ms":2000,"to_ms":3400})");
+  MediaDao media(db.connection());
+  const auto files = media.media(trialId);
+  ASSERT_EQ(files.size(), 1u);
+  const auto times = media.frameTimes(files[0].id);
+  ASSERT_EQ(times.size(), 10u);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(times[i], 1000 + i * 100);
+}
+
+TEST_F(RecorderTest, CameraFramesAreAcceptedAgainOnceWritten) {
+  // Two rounds of 15 frames with room for 10: each round drops 5, and the
+  // frames written in between make room again (two runs, two events).
+  const std::string file = path("study.sqlite");
+  int64_t trialId = 0;
+  {
+    Recorder recorder(file, roomForTenCameraFrames());
+    trialId = recorder.startTrial(start_, layout_);
+    for (int round = 0; round < 2; ++round) {
+      for (int i = 0; i < 15; ++i) {
+        const int64_t t_ms = round * 10000 + i * 100;
+        recorder.step(syntheticSnapshot(layout_, round * 15 + i));
+        recorder.videoFrame("robot_camera", t_ms, VideoImage{32, 24, std::vector<uint8_t>(32 * 24 * 3, 9)});
+      }
+      ASSERT_TRUE(recorder.flush());
+    }
+    recorder.endTrial({"complete", "", 12000});
+    ASSERT_TRUE(recorder.flush());
+    EXPECT_EQ(recorder.stats().videoFrames, 20);
+    EXPECT_EQ(recorder.stats().videoFramesDropped, 10);
+  }
+  Database db;
+  ASSERT_TRUE(db.open(file).ok());
+  const auto dropped = EventDao(db.connection()).events(trialId, "video_frames_dropped");
+  ASSERT_EQ(dropped.size(), 2u);
+  EXPECT_EQ(dropped[0].detailJson, R"({"frames":5,"from_ms":1000,"to_ms":1400})");
+  EXPECT_EQ(dropped[1].detailJson, R"({"frames":5,"from_ms":11000,"to_ms":11400})");
 }
