@@ -12,6 +12,7 @@
 #include "app/runtime/diagnostics.h"
 #include "app/runtime/experiment.h"
 #include "app/runtime/outcome.h"
+#include "app/runtime/trial_progress.h"
 
 namespace eiha::cli {
 namespace {
@@ -20,14 +21,6 @@ const char* kUsage =
     "Usage: eiha experiment [--conditions stm,truncated,none] [--trials N] [--minutes 10] [--seed S]\n"
     "                       [--jobs J] [--perception truth|real] [--partner teacher|naive] [--robot icub|fast]\n"
     "                       [--db FILE] [--csv FILE] [--samples 1000] [--diagnostics DIR]";
-
-void drawProgress(int done, int total) {
-  const int width = 30, filled = total ? done * width / total : width;
-  std::cerr << "\r[" << std::string(static_cast<size_t>(filled), '#')
-            << std::string(static_cast<size_t>(width - filled), '.') << "] " << done << "/" << total << " trials"
-            << std::flush;
-  if (done == total) std::cerr << "\n";
-}
 
 int experimentCommand(const std::vector<std::string>& args) {
   Options options;
@@ -46,8 +39,10 @@ int experimentCommand(const std::vector<std::string>& args) {
   config.dbPath = options.optional("db").value_or("");
   const std::optional<std::string> diagnosticsDir = options.optional("diagnostics");
   config.diagnostics = diagnosticsDir.has_value();
-  config.progress = drawProgress;
-  drawProgress(0, config.trials * static_cast<int>(config.conditions.size()));
+  // A bar redrawn in place on a terminal; plain lines into a pipe or log file.
+  eiha::app::TrialProgress progress(std::cerr, eiha::app::TrialProgress::stderrIsTerminal());
+  config.progress = [&progress](int done, int total) { progress(done, total); };
+  progress(0, config.trials * static_cast<int>(config.conditions.size()));
 
   const eiha::app::ExperimentResults results = eiha::app::runExperiment(config);
   std::cout << eiha::app::formatExperimentTables(results, samples, config.seed);

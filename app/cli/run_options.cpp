@@ -3,6 +3,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/runtime/trial_progress.h"
+
 namespace eiha::cli {
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -52,7 +54,9 @@ eiha::app::ExperimentConfig experimentConfigFrom(const Options& options, const R
 }
 
 void printTrialProgress(int done, int total) {
-  std::cerr << "\r" << done << "/" << total << " trials" << (done == total ? "\n" : "") << std::flush;
+  static eiha::app::TrialProgress progress(std::cerr, eiha::app::TrialProgress::stderrIsTerminal(),
+                                           eiha::app::TrialProgress::Style::Count);
+  progress(done, total);
 }
 
 }  // namespace eiha::cli

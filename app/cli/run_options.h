@@ -26,7 +26,7 @@ eiha::app::ExperimentConfig experimentConfigFrom(const Options& options, const R
 /// "a,b,,c" -> {"a", "b", "c"}.
 std::vector<std::string> splitList(const std::string& text);
 
-/// Progress on stderr as "\rdone/total trials" (the line ends with the last trial).
+/// Progress on stderr as "done/total trials": redrawn in place on a terminal, plain lines otherwise (TrialProgress).
 void printTrialProgress(int done, int total);
 
 }  // namespace eiha::cli
