@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <QLoggingCategory>
 #include <QMetaObject>
@@ -57,12 +58,18 @@ std::optional<double> PupilWorker::clockOffset_s() const {
 }
 
 void PupilWorker::openRemote() {
-  remote_ = makeSocket(*context_, zmq::socket_type::req, config_.requestTimeout_ms);
-  remote_->connect(endpoint(config_.host, config_.remotePort));
+  const std::string where = endpoint(config_.host, config_.remotePort);
+  try {
+    auto socket = makeSocket(*context_, zmq::socket_type::req, config_.requestTimeout_ms);
+    socket->connect(where);
+    remote_ = std::move(socket);
+  } catch (const zmq::error_t& error) {
+    throw std::runtime_error("cannot connect to Pupil Remote at " + where + ": " + error.what());
+  }
 }
 
 std::optional<std::string> PupilWorker::request(const std::string& command) {
-  if (!remote_) openRemote();
+  if (!remote_) openRemote();  // throws for an endpoint ZeroMQ refuses: the slot's guard makes the device lost
   try {
     if (!remote_->send(zmq::buffer(command), zmq::send_flags::none)) throw zmq::error_t();
     zmq::message_t reply;
@@ -120,7 +127,21 @@ bool PupilWorker::syncClock() {
   }
 }
 
+void PupilWorker::guarded(const char* step, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const std::exception& error) {
+    lose(std::string(step) + " failed: " + error.what());
+  } catch (...) {
+    lose(std::string(step) + " failed with an unknown error");
+  }
+}
+
 void PupilWorker::open() {
+  guarded("connecting to Pupil Capture", [this] { connectToCapture(); });
+}
+
+void PupilWorker::connectToCapture() {
   if (!pollTimer_) {
     pollTimer_ = new QTimer(this);
     connect(pollTimer_, &QTimer::timeout, this, &PupilWorker::poll);
@@ -192,6 +213,14 @@ void PupilWorker::lose(const std::string& reason) {
 }
 
 void PupilWorker::sendAnnotation(const QString& label, double sessionTime_s) {
+  try {
+    publishAnnotation(label, sessionTime_s);
+  } catch (const std::exception& error) {  // an annotation lost is logged; the gaze goes on
+    qCWarning(lc_pupil) << "annotation" << label << "not sent:" << error.what();
+  }
+}
+
+void PupilWorker::publishAnnotation(const QString& label, double sessionTime_s) {
   const auto offset = clockOffset_s();
   if (!publisher_ || !offset) {
     qCWarning(lc_pupil) << "annotation" << label << "not sent: eye tracker not connected";
@@ -211,6 +240,10 @@ void PupilWorker::sendAnnotation(const QString& label, double sessionTime_s) {
 }
 
 void PupilWorker::poll() {
+  guarded("reading Pupil Capture's data", [this] { drainSubscriber(); });
+}
+
+void PupilWorker::drainSubscriber() {
   if (!subscriber_) return;
   const SessionClock clock = sink_->clock();
   constexpr int kMaxMessagesPerPoll = 5000;  // keep the event loop responsive under a flood

@@ -3,6 +3,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,7 +57,10 @@ struct PupilTrafficStats {
 /// The Pupil Labs Core client, in the "eye-tracker" thread: Pupil Remote for
 /// ports and clock, SUB on the IPC backbone for gaze.* and frame.world, PUB
 /// for annotations. Every socket has timeouts; a bad message is counted,
-/// logged and dropped. Lives in the eye-tracker thread; control through queued slots.
+/// logged and dropped. No error leaves the slots: anything thrown while
+/// connecting or reading (ZeroMQ, OpenCV, allocation) makes the device lost
+/// with the reason, and the device manager retries. Lives in the eye-tracker
+/// thread; control through queued slots.
 class PupilWorker : public QObject {
   Q_OBJECT
 
@@ -83,6 +87,11 @@ class PupilWorker : public QObject {
   void gazeAccepted(qint64 t_ms, double normX, double normY, double confidence, bool attention);
 
  private:
+  /// Runs a slot's body; an exception makes the device lost ("<step> failed: <what>").
+  void guarded(const char* step, const std::function<void()>& body);
+  void connectToCapture();
+  void drainSubscriber();
+  void publishAnnotation(const QString& label, double sessionTime_s);
   std::optional<std::string> request(const std::string& command);
   std::optional<std::string> notify(const std::string& topic, const std::string& payload);
   bool syncClock();

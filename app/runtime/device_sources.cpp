@@ -4,6 +4,8 @@
 
 #include <QCoreApplication>
 
+#include "devices/pupil_address.h"
+
 namespace eiha::app {
 
 void ensureQtApplication() {
@@ -23,28 +25,11 @@ eiha::devices::CameraConfig parseCameraSpec(const std::string& text) {
 }
 
 eiha::devices::PupilConfig parsePupilSpec(const std::string& text) {
-  const std::string scheme = "pupil://";
-  if (text.rfind(scheme, 0) != 0) {
-    throw std::invalid_argument("--eye-tracker '" + text + "': expected pupil://HOST[:PORT]");
+  try {
+    return eiha::devices::parsePupilAddress(text);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("--eye-tracker: ") + error.what());
   }
-  eiha::devices::PupilConfig config;
-  std::string rest = text.substr(scheme.size());
-  if (!rest.empty() && rest.back() == '/') rest.pop_back();
-  const auto colon = rest.rfind(':');
-  if (colon != std::string::npos) {
-    const std::string port = rest.substr(colon + 1);
-    try {
-      size_t used = 0;
-      config.remotePort = std::stoi(port, &used);
-      if (used != port.size() || config.remotePort <= 0 || config.remotePort > 65535) throw std::out_of_range(port);
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--eye-tracker '" + text + "': bad port '" + port + "'");
-    }
-    rest = rest.substr(0, colon);
-  }
-  if (rest.empty()) throw std::invalid_argument("--eye-tracker '" + text + "': no host");
-  config.host = rest;
-  return config;
 }
 
 eiha::devices::GazeReplayConfig parseGazeCsvSpec(const std::string& text) {

@@ -27,6 +27,7 @@ struct DeviceSourceSpec {
 };
 
 /// Parsers of the CLI strings; std::invalid_argument naming the string when malformed.
+/// parsePupilSpec is devices::parsePupilAddress, its message prefixed with "--eye-tracker: ".
 eiha::devices::CameraConfig parseCameraSpec(const std::string& text);
 eiha::devices::PupilConfig parsePupilSpec(const std::string& text);
 eiha::devices::GazeReplayConfig parseGazeCsvSpec(const std::string& text);
