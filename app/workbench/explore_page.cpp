@@ -13,12 +13,12 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
-
-#include <opencv2/videoio.hpp>
 
 #include "app/workbench/live_batch.h"
 #include "app/workbench/session_browser.h"
+#include "app/workbench/video_frame_reader.h"
 #include "core/action_repertoire.h"
 #include "core/analysis/interaction_log.h"
 #include "core/analysis/turn_analysis.h"
@@ -169,10 +169,16 @@ void ExplorePage::show(std::shared_ptr<ExploreData> data) {
                       .arg(data_->frames.size())
                       .arg(data_->experiences.size()));
   video_.reset();
-  decodedVideoFrame_.reset();
+  displayedVideoFrame_.reset();
+  requestedVideoFrame_.reset();
   if (!data_->robotVideoPath.isEmpty()) {
-    video_ = std::make_unique<cv::VideoCapture>(data_->robotVideoPath.toStdString());
-    if (!video_->isOpened()) video_.reset();
+    video_ = std::make_unique<VideoFrameReader>(data_->robotVideoPath);
+    connect(video_.get(), &VideoFrameReader::frameDecoded, this, [this](qulonglong index, const QImage& image) {
+      // Only the frame of the time shown now; an older one still on its way is ignored.
+      if (!shownVideoFrame_ || *shownVideoFrame_ != index) return;
+      displayedVideoFrame_ = static_cast<size_t>(index);
+      camera_->setImage(image);
+    });
   }
   // Whole-trial views with a cursor.
   scores_->clear();
@@ -281,10 +287,13 @@ void ExplorePage::setTime(double t_s) {
       mass = 0;
       auto observed = data_->observations.find(e.id);
       if (observed != data_->observations.end()) {
-        for (const auto& o : observed->second) {
-          if (o.step > step) break;
-          value = o.value;
-          mass = o.mass;
+        // The last observation at or before `step` (they are in step order).
+        const auto& list = observed->second;
+        const auto after = std::upper_bound(list.begin(), list.end(), step,
+                                            [](int64_t s, const ExploreData::Observation& o) { return s < o.step; });
+        if (after != list.begin()) {
+          value = std::prev(after)->value;
+          mass = std::prev(after)->mass;
         }
       }
     }
@@ -317,14 +326,9 @@ void ExplorePage::setTime(double t_s) {
 }
 
 void ExplorePage::showVideoFrame(size_t index) {
-  if (!video_ || decodedVideoFrame_ == index) return;
-  if (!decodedVideoFrame_ || *decodedVideoFrame_ + 1 != index)
-    video_->set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(index));
-  cv::Mat bgr;
-  if (!video_->read(bgr) || bgr.empty()) return;
-  decodedVideoFrame_ = index;
-  camera_->setImage(
-      QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888).copy());
+  if (!video_ || displayedVideoFrame_ == index || requestedVideoFrame_ == index) return;
+  requestedVideoFrame_ = index;
+  video_->request(index);  // decoded on the reader thread; shown when it arrives
 }
 
 }  // namespace eiha::app

@@ -14,10 +14,6 @@ class QSortFilterProxyModel;
 class QSplitter;
 class QTableView;
 
-namespace cv {
-class VideoCapture;
-}
-
 namespace eiha::widgets {
 class ActionTimeline;
 class DrumStrip;
@@ -30,13 +26,15 @@ class ScoresPlot;
 namespace eiha::app {
 
 class SessionBrowser;
+class VideoFrameReader;
 
 /// The Explore mode: the session browser, and for the opened trial a time
 /// slider that scrubs the whole trial: the robot-camera frame, scores,
 /// actions and the experience space as they were at that time, with a
 /// sortable table of the experiences alive then, linked to the map. A trial
-/// is read on a loader thread with a progress bar; the window stays
-/// responsive. GUI thread only.
+/// is read on a loader thread with a progress bar, and video frames are
+/// decoded on a reader thread (VideoFrameReader); the window stays
+/// responsive while the slider moves. GUI thread only.
 class ExplorePage : public QWidget {
   Q_OBJECT
  public:
@@ -51,8 +49,11 @@ class ExplorePage : public QWidget {
   /// Shows the trial as it was at t_s (seconds since its start).
   void setTime(double t_s);
   double time_s() const { return time_s_; }
-  /// Index of the video frame shown, or nullopt (no video).
+  /// Index of the video frame for the time shown, or nullopt (no video).
   std::optional<size_t> shownVideoFrame() const { return shownVideoFrame_; }
+  /// Index of the frame whose image the camera view displays. Frames are decoded on a
+  /// reader thread: this catches up with shownVideoFrame() shortly after the time changes.
+  std::optional<size_t> displayedVideoFrame() const { return displayedVideoFrame_; }
   /// Step of the recorded frame shown.
   int64_t shownStep() const;
 
@@ -87,9 +88,10 @@ class ExplorePage : public QWidget {
   QSortFilterProxyModel* tableProxy_;
   QTableView* table_;
   std::shared_ptr<ExploreData> data_;
-  std::unique_ptr<cv::VideoCapture> video_;
+  std::unique_ptr<VideoFrameReader> video_;
   std::optional<size_t> shownVideoFrame_;
-  std::optional<size_t> decodedVideoFrame_;
+  std::optional<size_t> displayedVideoFrame_;
+  std::optional<size_t> requestedVideoFrame_;
   double time_s_ = 0.0;
   int loadGeneration_ = 0;
 };

@@ -32,8 +32,11 @@ LiveTrialController::LiveTrialController(RunPage* page, widgets::DeviceStatusStr
             status_->setDeviceState(device, state);
             status_->setToolTip(reason.isEmpty() ? QString() : device + QStringLiteral(": ") + reason);
           });
-  connect(worker_, &LiveTrialWorker::failed, this, [this](const QString& message) {
-    if (running_ && worker_->steps() == 0) setRunning(false);
+  connect(worker_, &LiveTrialWorker::failed, this, &LiveTrialController::trialFailed);
+  // Nothing runs after a failed start: back to idle (Start enabled, setup editable).
+  connect(worker_, &LiveTrialWorker::startFailed, this, [this](const QString& message) {
+    setRunning(false);
+    status_->setDeviceState(QStringLiteral("simulation"), QStringLiteral("stopped"));
     emit trialFailed(message);
   });
 

@@ -55,6 +55,7 @@ class LiveTrialController : public QObject {
   void pausedChanged(bool paused);
   /// The trial ended and its record is complete.
   void trialFinished(const QString& status, const QString& outcomeJson, qint64 trialId);
+  /// The trial could not start (the window is idle again) or failed while running (it ends aborted).
   void trialFailed(const QString& message);
 
  private:

@@ -136,7 +136,7 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
     recording_ = nullptr;
     feed_.reset();
     stopDevices();
-    emit failed(QString::fromStdString(error.what()));
+    emit startFailed(QString::fromStdString(error.what()));
     return;
   }
   projector_ = ExperienceProjector();

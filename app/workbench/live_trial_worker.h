@@ -14,7 +14,7 @@
 
 #include "app/workbench/experience_projector.h"
 #include "app/workbench/live_batch.h"
-#include "app/workbench/trial_setup_panel.h"
+#include "app/workbench/trial_request.h"
 
 class QTimer;
 
@@ -56,7 +56,7 @@ class LiveTrialWorker : public QObject {
   int64_t steps() const { return steps_.load(); }
 
  public slots:
-  /// Builds the trial from the request and starts stepping. Emits started() or failed().
+  /// Builds the trial from the request and starts stepping. Emits started() or startFailed().
   void start(const eiha::app::TrialRequest& request, double speed, int timeLimitMinutes);
   /// 1, 2, 5, 10 = times real time; 0 = as fast as possible.
   void setSpeed(double speed);
@@ -72,6 +72,8 @@ class LiveTrialWorker : public QObject {
   /// The trial ended (limit, both behaviours learned, or stop) and its record is complete.
   void finished(const QString& status, const QString& outcomeJson, qint64 trialId);
   void failed(const QString& message);
+  /// The trial could not be started (devices, database); nothing runs.
+  void startFailed(const QString& message);
   /// A real device changed state (name "camera", "eye-tracker", "drum"; state "connecting", "live"...).
   /// Emitted from the device threads; connect queued.
   void deviceStateChanged(const QString& device, const QString& state, const QString& reason);
@@ -124,5 +126,3 @@ class LiveTrialWorker : public QObject {
 };
 
 }  // namespace eiha::app
-
-Q_DECLARE_METATYPE(eiha::app::TrialRequest)

@@ -1,12 +1,16 @@
 #include "app/workbench/session_browser.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
 #include <QTreeWidget>
+#include <QThread>
 #include <QVBoxLayout>
+
+#include <memory>
 
 #include "sessions/database.h"
 #include "sessions/trial_dao.h"
@@ -55,28 +59,76 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
           [this](QTreeWidgetItem* item) { emit trialActivated(item->data(IdColumn, Qt::UserRole).toLongLong()); });
 }
 
+/// What a loader read: the trials, or why it could not.
+struct SessionBrowser::Listing {
+  QString databasePath;
+  std::vector<sessions::TrialSummary> summaries;
+  QString problem;         ///< empty when the list was read
+  int recoveredTrials = 0; ///< trials this open marked interrupted
+};
+
+SessionBrowser::~SessionBrowser() {
+  for (const QPointer<QThread>& loader : loaders_)
+    if (loader) loader->wait();
+}
+
 void SessionBrowser::refresh(const QString& databasePath) {
   databasePath_ = databasePath;
-  list_->clear();
+  const int generation = ++generation_;
   if (databasePath.isEmpty() || !QFileInfo::exists(databasePath)) {
+    loading_ = false;
+    list_->clear();
     status_->setText(tr("No database yet at %1: it is created when the first trial starts.").arg(databasePath));
+    pendingSelection_.reset();
+    emit listed(0);
     return;
   }
-  sessions::Database database;
-  sessions::StoreOptions options;
-  options.recoverInterrupted = false;  // the recorder of a running trial may be alive in this process
-  const sessions::OpenResult opened = database.open(databasePath.toStdString(), options);
-  if (!opened.ok()) {
-    status_->setText(tr("Cannot open %1: %2").arg(databasePath, QString::fromStdString(opened.message)));
+  loading_ = true;
+  status_->setText(tr("Reading %1...").arg(databasePath));
+  QPointer<SessionBrowser> self(this);
+  QThread* loader = QThread::create([self, databasePath, generation] {
+    auto listing = std::make_shared<Listing>();
+    listing->databasePath = databasePath;
+    sessions::Database database;
+    // Crash recovery as in the command line: trials whose recorder is gone become
+    // interrupted; one still recorded (by this process or another) keeps its lock.
+    const sessions::OpenResult opened = database.open(databasePath.toStdString());
+    if (!opened.ok()) {
+      listing->problem = tr("Cannot open %1: %2").arg(databasePath, QString::fromStdString(opened.message));
+    } else {
+      listing->recoveredTrials = opened.recoveredTrials;
+      try {
+        listing->summaries = sessions::TrialDao(database.connection()).summaries();
+      } catch (const std::exception& error) {
+        listing->problem =
+            tr("Cannot read the trials of %1: %2").arg(databasePath, QString::fromUtf8(error.what()));
+      }
+    }
+    QMetaObject::invokeMethod(
+        qApp,
+        [self, listing, generation] {
+          if (!self || self->generation_ != generation) return;  // a newer refresh is under way
+          self->loading_ = false;
+          self->showListing(*listing);
+        },
+        Qt::QueuedConnection);
+  });
+  loader->setObjectName(QStringLiteral("trial-list-loader"));
+  connect(loader, &QThread::finished, loader, &QObject::deleteLater);
+  loaders_.removeAll(QPointer<QThread>());
+  loaders_.append(loader);
+  loader->start();
+}
+
+void SessionBrowser::showListing(const Listing& listing) {
+  list_->clear();
+  if (!listing.problem.isEmpty()) {
+    status_->setText(listing.problem);
+    pendingSelection_.reset();
+    emit listed(0);
     return;
   }
-  std::vector<sessions::TrialSummary> summaries;
-  try {
-    summaries = sessions::TrialDao(database.connection()).summaries();
-  } catch (const std::exception& error) {
-    status_->setText(tr("Cannot read the trials of %1: %2").arg(databasePath, QString::fromUtf8(error.what())));
-    return;
-  }
+  const std::vector<sessions::TrialSummary>& summaries = listing.summaries;
   list_->setSortingEnabled(false);
   for (const sessions::TrialSummary& summary : summaries) {
     const sessions::TrialRow& trial = summary.trial;
@@ -98,8 +150,17 @@ void SessionBrowser::refresh(const QString& databasePath) {
   }
   list_->setSortingEnabled(true);
   list_->sortByColumn(IdColumn, Qt::DescendingOrder);
-  status_->setText(tr("%n trial(s) in %1", "", static_cast<int>(summaries.size())).arg(databasePath));
+  QString status = tr("%n trial(s) in %1", "", static_cast<int>(summaries.size())).arg(listing.databasePath);
+  if (listing.recoveredTrials > 0)
+    status += tr("; %n trial(s) found still running after a crash, now marked interrupted", "",
+                 listing.recoveredTrials);
+  status_->setText(status);
+  if (pendingSelection_) selectNow(*pendingSelection_);
+  pendingSelection_.reset();
+  emit listed(static_cast<int>(summaries.size()));
 }
+
+QString SessionBrowser::statusText() const { return status_->text(); }
 
 int SessionBrowser::trialCount() const { return list_->topLevelItemCount(); }
 
@@ -112,6 +173,13 @@ QString SessionBrowser::text(qint64 trialId, Column column) const {
 }
 
 void SessionBrowser::select(qint64 trialId) {
+  if (loading_)
+    pendingSelection_ = trialId;
+  else
+    selectNow(trialId);
+}
+
+void SessionBrowser::selectNow(qint64 trialId) {
   for (int i = 0; i < list_->topLevelItemCount(); ++i) {
     QTreeWidgetItem* item = list_->topLevelItem(i);
     if (item->data(IdColumn, Qt::UserRole).toLongLong() == trialId) list_->setCurrentItem(item);

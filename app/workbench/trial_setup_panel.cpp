@@ -1,6 +1,7 @@
 #include "app/workbench/trial_setup_panel.h"
 
 #include <QComboBox>
+#include <QFile>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -13,9 +14,12 @@
 
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "app/runtime/parameters_json.h"
 #include "app/runtime/trial_recording.h"
 #include "app/workbench/workbench_settings.h"
+#include "devices/pupil_address.h"
 
 namespace eiha::app {
 
@@ -46,19 +50,8 @@ QString checkEyeTrackerAddress(const QString& address) {
   if (a.isEmpty())
     return QObject::tr("eye tracker: give pupil://HOST[:PORT] or a Pupil Player gaze_positions.csv[,SCENE_VIDEO]");
   if (a.startsWith(scheme)) {
-    QString rest = a.mid(scheme.size());
-    if (rest.endsWith('/')) rest.chop(1);
-    const int colon = rest.lastIndexOf(':');
-    if (colon >= 0) {
-      bool ok = false;
-      const int port = rest.mid(colon + 1).toInt(&ok);
-      if (!ok || port <= 0 || port > 65535)
-        return QObject::tr("eye tracker: bad port \"%1\" in \"%2\" (1..65535)").arg(rest.mid(colon + 1), a);
-      rest = rest.left(colon);
-    }
-    if (rest.isEmpty()) return QObject::tr("eye tracker: no host in \"%1\" (pupil://HOST[:PORT])").arg(a);
     try {
-      parsePupilSpec(a.toStdString());
+      eiha::devices::parsePupilAddress(a.toStdString());  // the command line's parser
     } catch (const std::invalid_argument& error) {
       return QObject::tr("eye tracker: %1").arg(QString::fromStdString(error.what()));
     }
@@ -87,6 +80,21 @@ QString checkDrumAddress(const QString& address) {
     if (path.isEmpty()) return QObject::tr("drum: file: needs the path of an audio file");
     if (!QFileInfo(path).isFile()) return QObject::tr("drum: no such audio file \"%1\"").arg(path);
   }
+  return {};
+}
+
+QString checkDatabasePath(const QString& path) {
+  const QString p = path.trimmed();
+  if (p.isEmpty()) return QObject::tr("database path must not be empty");
+  const QFileInfo file(p);
+  const QFileInfo folder(file.absolutePath());
+  if (!folder.exists()) return QObject::tr("database: folder \"%1\" does not exist").arg(folder.filePath());
+  if (!folder.isDir()) return QObject::tr("database: \"%1\" is not a folder").arg(folder.filePath());
+  if (::access(QFile::encodeName(folder.filePath()).constData(), W_OK | X_OK) != 0)
+    return QObject::tr("database: cannot write in folder \"%1\"").arg(folder.filePath());
+  if (file.exists() && !file.isFile()) return QObject::tr("database: \"%1\" is not a file").arg(p);
+  if (file.exists() && ::access(QFile::encodeName(p).constData(), R_OK | W_OK) != 0)
+    return QObject::tr("database: cannot write to \"%1\"").arg(p);
   return {};
 }
 
@@ -346,7 +354,7 @@ void TrialSetupPanel::revalidate() {
   bool seedOk = false;
   seed_->text().trimmed().toULongLong(&seedOk);
   if (!seedOk) problems << tr("seed must be a whole number 0..18446744073709551615 (got \"%1\")").arg(seed_->text());
-  if (database_->text().trimmed().isEmpty()) problems << tr("database path must not be empty");
+  if (const QString problem = checkDatabasePath(database_->text()); !problem.isEmpty()) problems << problem;
   const std::pair<const SourceRow*, QString (*)(const QString&)> sources[] = {
       {&robotCamera_, checkRobotCameraAddress}, {&eyeTracker_, checkEyeTrackerAddress}, {&drum_, checkDrumAddress}};
   for (const auto& [row, check] : sources) {

@@ -8,8 +8,7 @@
 #include <QStringList>
 #include <QWidget>
 
-#include "app/runtime/device_sources.h"
-#include "app/runtime/trial_observer.h"
+#include "app/workbench/trial_request.h"
 #include "core/engine_parameters.h"
 #include "devices/partner_model.h"
 
@@ -21,21 +20,6 @@ class QTreeWidget;
 class QTreeWidgetItem;
 
 namespace eiha::app {
-
-/// Everything needed to start a trial, as the setup panel produced it.
-struct TrialRequest {
-  TrialInfo info;                           ///< study, participant, condition, parameters, seed, sources
-  eiha::core::EngineParameters parameters;  ///< validated
-  QString databasePath;                     ///< study database the trial is recorded to
-  QString robotCameraSource, eyeTrackerSource, drumSource;  ///< "simulated" or the real source's address
-  /// The simulated partner (SimulatedTrialConfig::partner.profile).
-  eiha::devices::PartnerProfile partner = eiha::devices::PartnerProfile::Teacher;
-  /// The robot's timing profile, "icub" or "fast" (SimulatedTrialConfig::robotProfile).
-  std::string robotProfile = "icub";
-  /// The real devices to build (DeviceSources); absent ones stay simulated.
-  DeviceSourceSpec devices;
-  bool usesRealSources() const { return devices.any(); }
-};
 
 /// One device's source as chosen in the setup: simulated, or a real device at `address`.
 struct DeviceSourceChoice {
@@ -49,6 +33,10 @@ struct DeviceSourceChoice {
 QString checkRobotCameraAddress(const QString& address);
 QString checkEyeTrackerAddress(const QString& address);
 QString checkDrumAddress(const QString& address);
+/// Checks the study database path before a trial starts: its folder must exist
+/// and be writable, and an existing path must be a writable file. Returns the
+/// problem ("database: ...") or an empty string.
+QString checkDatabasePath(const QString& path);
 
 /// Trial setup: study, participant pseudonym, condition preset (STM,
 /// truncated STM, no STM, and the three as the original ran) with every

@@ -108,6 +108,7 @@ TEST_F(WorkbenchWindow, SimulatedTrialRunsIsRecordedListedAndExplored) {
   }
   // ... and is listed in the browser.
   auto* browser = window.explorePage()->browser();
+  ASSERT_TRUE(eiha::app::testing::waitForList(browser));  // read on a loader thread after the trial
   EXPECT_EQ(browser->trialCount(), 1);
   EXPECT_EQ(browser->text(trialId, eiha::app::SessionBrowser::StatusColumn), QStringLiteral("complete"));
   EXPECT_FALSE(browser->text(trialId, eiha::app::SessionBrowser::LearnedColumn).isEmpty());
@@ -146,6 +147,8 @@ TEST_F(WorkbenchWindow, SimulatedTrialRunsIsRecordedListedAndExplored) {
     if (times[i] <= 12300) expected = i;
   ASSERT_TRUE(explore->shownVideoFrame().has_value());
   EXPECT_EQ(*explore->shownVideoFrame(), expected);
+  // Decoded on the reader thread: shown once it arrives.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return explore->displayedVideoFrame() == expected; }, 10000));
   cv::VideoCapture video(explore->data()->robotVideoPath.toStdString());
   ASSERT_TRUE(video.isOpened());
   cv::Mat bgr;

@@ -13,6 +13,7 @@
 #include <QSlider>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTest>
 
 #include "tests/app/support_workbench_fixture.h"
 #include "app/runtime/simulated_trial.h"
@@ -34,16 +35,7 @@ namespace {
 
 using eiha::app::MainWindow;
 
-class WorkbenchSessions : public eiha::app::testing::WorkbenchTest {
- protected:
-  eiha::sessions::TrialRow trialRow(int64_t id) {
-    eiha::sessions::Database database;
-    eiha::sessions::StoreOptions options;
-    options.recoverInterrupted = false;
-    EXPECT_TRUE(database.open(databasePath_.toStdString(), options).ok());
-    return eiha::sessions::TrialDao(database.connection()).get(id);
-  }
-};
+class WorkbenchSessions : public eiha::app::testing::WorkbenchTest {};
 
 TEST_F(WorkbenchSessions, InterruptedTrialIsListedAsSuchAndOpensInExplore) {
   // 80 steps (8 s) of a simulated trial recorded, then the recording stops
@@ -73,6 +65,7 @@ TEST_F(WorkbenchSessions, InterruptedTrialIsListedAsSuchAndOpensInExplore) {
   window.runPage()->setup()->setDatabasePath(databasePath_);
   auto* explore = window.explorePage();
   explore->browser()->refresh(databasePath_);
+  ASSERT_TRUE(eiha::app::testing::waitForList(explore->browser()));
   ASSERT_EQ(explore->browser()->trialCount(), 1);
   EXPECT_EQ(explore->browser()->text(trialId, eiha::app::SessionBrowser::StatusColumn), QStringLiteral("interrupted"));
   EXPECT_EQ(explore->browser()->text(trialId, eiha::app::SessionBrowser::ParticipantColumn), QStringLiteral("P07"));
@@ -90,7 +83,7 @@ TEST_F(WorkbenchSessions, InterruptedTrialIsListedAsSuchAndOpensInExplore) {
   EXPECT_EQ(explore->scores()->sampleCount(), kSteps);
   explore->slider()->setValue(40);  // 4.0 s
   EXPECT_EQ(explore->shownStep(), 40);
-  EXPECT_TRUE(explore->camera()->hasImage());
+  EXPECT_TRUE(QTest::qWaitFor([&] { return explore->camera()->hasImage(); }, 10000));  // decoded on its thread
 }
 
 TEST_F(WorkbenchSessions, ClosingTheWindowMidTrialRecordsItAborted) {
