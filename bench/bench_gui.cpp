@@ -1,12 +1,16 @@
 // GUI responsiveness: the event loop's stalls during a simulated trial at 10x
-// (against the same probe with no trial, measured in the same run), and the
-// repaint time of a 10,000-point experience map. Offscreen platform.
+// (against the same probe with no trial, measured in the same run), the
+// repaint time of a 10,000-point experience map, the stalls while the window
+// starts on a 200-trial study (against an empty study, and against reading
+// that list on the GUI thread as the browser once did), and while Explore's
+// slider scrubs a recorded trial with video. Offscreen platform.
 
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QImage>
 #include <QPainter>
 #include <QSettings>
@@ -14,16 +18,28 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <random>
 #include <vector>
 
+#include <QSlider>
+
+#include "app/workbench/explore_page.h"
 #include "app/workbench/live_trial_controller.h"
 #include "app/workbench/main_window.h"
 #include "app/workbench/run_page.h"
+#include "app/workbench/session_browser.h"
 #include "app/workbench/trial_controls.h"
 #include "app/workbench/trial_setup_panel.h"
+#include "app/workbench/workbench_settings.h"
+#include "sessions/database.h"
+#include "sessions/recorder.h"
+#include "sessions/trial_dao.h"
+#include "tests/sessions/support_synthetic.h"
+#include "widgets/action_timeline.h"
 #include "widgets/experience_map_view.h"
+#include "widgets/scores_plot.h"
 
 namespace {
 
@@ -87,6 +103,47 @@ struct Stalls {
   int64_t samples = 0, steps = 0;
 };
 
+/// Event-loop gaps on the GUI thread, sampled by a 5 ms timer while `during` runs
+/// on each tick (nothing when empty) until `done` holds or `seconds` pass.
+struct Probe {
+  std::vector<double> gaps_ms;
+  Stalls stalls() const {
+    Stalls result;
+    std::vector<double> stalls;
+    for (double g : gaps_ms) stalls.push_back(std::max(0.0, g - 5.0));
+    std::sort(stalls.begin(), stalls.end());
+    if (!stalls.empty()) {
+      result.max_ms = stalls.back();
+      result.p99_ms = stalls[std::min(stalls.size() - 1, static_cast<size_t>(0.99 * stalls.size()))];
+      double sum = 0;
+      for (double v : stalls) sum += v;
+      result.mean_ms = sum / stalls.size();
+    }
+    result.samples = static_cast<int64_t>(stalls.size());
+    return result;
+  }
+};
+
+Probe probeLoop(double seconds, const std::function<bool()>& done, const std::function<void()>& during = {}) {
+  Probe probe;
+  QElapsedTimer wall, sinceTick;
+  wall.start();
+  sinceTick.start();
+  QTimer tick;
+  tick.setTimerType(Qt::PreciseTimer);
+  tick.setInterval(5);
+  QEventLoop loop;
+  QObject::connect(&tick, &QTimer::timeout, [&] {
+    probe.gaps_ms.push_back(sinceTick.nsecsElapsed() / 1e6);
+    sinceTick.restart();
+    if (during) during();
+    if (wall.elapsed() >= seconds * 1000 || (done && done())) loop.quit();
+  });
+  tick.start();
+  loop.exec();
+  return probe;
+}
+
 Stalls probe(std::optional<double> trialSpeed, double seconds) {
   QTemporaryDir directory;
   eiha::app::MainWindow window;
@@ -99,22 +156,7 @@ Stalls probe(std::optional<double> trialSpeed, double seconds) {
     window.runPage()->controls()->setSpeed(*trialSpeed);
     controller->start();
   }
-  std::vector<double> gaps;
-  QElapsedTimer wall, sinceTick;
-  wall.start();
-  sinceTick.start();
-  QTimer tick;
-  tick.setTimerType(Qt::PreciseTimer);
-  tick.setInterval(5);
-  QEventLoop loop;
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    gaps.push_back(sinceTick.nsecsElapsed() / 1e6);
-    sinceTick.restart();
-    if (wall.elapsed() >= seconds * 1000) loop.quit();
-  });
-  tick.start();
-  loop.exec();
-  Stalls result;
+  Stalls result = probeLoop(seconds, {}).stalls();
   result.steps = controller->stepsShown();
   if (controller->isRunning()) {
     QEventLoop done;
@@ -122,17 +164,6 @@ Stalls probe(std::optional<double> trialSpeed, double seconds) {
     controller->stop();
     done.exec();
   }
-  std::vector<double> stalls;
-  for (double g : gaps) stalls.push_back(std::max(0.0, g - 5.0));
-  std::sort(stalls.begin(), stalls.end());
-  if (!stalls.empty()) {
-    result.max_ms = stalls.back();
-    result.p99_ms = stalls[std::min(stalls.size() - 1, static_cast<size_t>(0.99 * stalls.size()))];
-    double sum = 0;
-    for (double s : stalls) sum += s;
-    result.mean_ms = sum / stalls.size();
-  }
-  result.samples = static_cast<int64_t>(stalls.size());
   return result;
 }
 
@@ -158,6 +189,158 @@ void BM_EventLoopStallTrialAsFastAsPossible(benchmark::State& state) {
   for (auto _ : state) report(state, probe(0.0, 20.0));
 }
 BENCHMARK(BM_EventLoopStallTrialAsFastAsPossible)->Iterations(1)->Unit(benchmark::kSecond);
+
+/// A study of `trials` synthetic trials of `steps` agent steps each (10 Hz), recorded
+/// through the real recorder; built once per path.
+QString studyWithTrials(const QString& path, int trials, int steps) {
+  if (QFileInfo::exists(path)) return path;
+  const auto layout = eiha::core::SensorLayout::paperDefault();
+  for (int t = 0; t < trials; ++t) {
+    eiha::sessions::Recorder recorder(path.toStdString());
+    recorder.startTrial({"bench-study", "P" + std::to_string(t % 20), "stm", "{}", static_cast<uint64_t>(t), "{}", ""},
+                        layout);
+    for (int step = 0; step < steps; ++step) recorder.step(eiha::testing::syntheticSnapshot(layout, step));
+    recorder.endTrial({"complete", R"({"peekaboo":{"learned":false},"drumming":{"learned":false}})",
+                       static_cast<int64_t>(steps) * 100});
+  }
+  return path;
+}
+
+QTemporaryDir& benchDirectory() {
+  static QTemporaryDir directory;
+  return directory;
+}
+
+/// Window start on a study: the constructor (before any event loop: a stall by
+/// definition) and the event loop's gaps until the session browser lists the trials.
+void windowStart(benchmark::State& state, const QString& databasePath, int expectedTrials) {
+  for (auto _ : state) {
+    eiha::app::WorkbenchSettings::setValue(eiha::app::WorkbenchSettings::DatabasePath, databasePath);
+    QElapsedTimer constructing;
+    constructing.start();
+    eiha::app::MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    const double construct_ms = constructing.nsecsElapsed() / 1e6;
+    eiha::app::SessionBrowser* browser = window.explorePage()->browser();
+    QElapsedTimer listing;
+    listing.start();
+    const Probe probe = probeLoop(30.0, [&] { return !browser->isLoading(); });
+    const double listed_ms = listing.nsecsElapsed() / 1e6;
+    if (browser->trialCount() != expectedTrials)
+      state.SkipWithError(("listed " + std::to_string(browser->trialCount()) + " trials").c_str());
+    report(state, probe.stalls());
+    state.counters["construct_ms"] = construct_ms;
+    state.counters["listed_after_ms"] = listed_ms;
+    state.counters["trials"] = browser->trialCount();
+  }
+}
+
+constexpr int kStudyTrials = 200, kStudySteps = 600;  // 200 trials of 60 s
+
+void BM_WindowStartEmptyStudy(benchmark::State& state) {
+  windowStart(state, benchDirectory().filePath(QStringLiteral("empty.sqlite")), 0);
+}
+BENCHMARK(BM_WindowStartEmptyStudy)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+void BM_WindowStart200TrialStudy(benchmark::State& state) {
+  const QString path =
+      studyWithTrials(benchDirectory().filePath(QStringLiteral("study-200.sqlite")), kStudyTrials, kStudySteps);
+  windowStart(state, path, kStudyTrials);
+}
+BENCHMARK(BM_WindowStart200TrialStudy)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+// What the browser did on the GUI thread before it had a loader: open with the
+// integrity check, then one query per trial. Each iteration is one such stall.
+void BM_TrialListReadOnTheGuiThread200Trials(benchmark::State& state) {
+  const QString path =
+      studyWithTrials(benchDirectory().filePath(QStringLiteral("study-200.sqlite")), kStudyTrials, kStudySteps);
+  for (auto _ : state) {
+    eiha::sessions::Database database;
+    eiha::sessions::StoreOptions options;
+    options.recoverInterrupted = false;
+    if (!database.open(path.toStdString(), options).ok()) state.SkipWithError("cannot open the study");
+    benchmark::DoNotOptimize(eiha::sessions::TrialDao(database.connection()).summaries());
+  }
+}
+BENCHMARK(BM_TrialListReadOnTheGuiThread200Trials)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+/// A trial of at least `steps` steps run in the window as fast as possible (rendered,
+/// recorded with its video), then stopped; its id.
+int64_t trialRecordedInTheWindow(const QString& path, int64_t steps) {
+  eiha::app::MainWindow window;
+  window.runPage()->setup()->setDatabasePath(path);
+  window.runPage()->controls()->setSpeed(0.0);
+  auto* controller = window.trialController();
+  int64_t trialId = 0;
+  QEventLoop done;
+  QObject::connect(controller, &eiha::app::LiveTrialController::stepsShownChanged, [&](qint64 shown) {
+    if (shown >= steps && controller->isRunning()) controller->stop();
+  });
+  QObject::connect(controller, &eiha::app::LiveTrialController::trialFinished,
+                   [&](const QString&, const QString&, qint64 id) {
+                     trialId = id;
+                     done.quit();
+                   });
+  controller->start();
+  done.exec();
+  return trialId;
+}
+
+// Scrubbing: the slider moved by 0.7 s of trial time on every 5 ms tick (a fast
+// drag, 140 s of trial per second) over a 5-minute trial with video, back and forth.
+void BM_ExploreSliderScrub(benchmark::State& state) {
+  const QString path = benchDirectory().filePath(QStringLiteral("explore.sqlite"));
+  static const int64_t trialId = trialRecordedInTheWindow(path, 3000);
+  for (auto _ : state) {
+    eiha::app::WorkbenchSettings::setValue(eiha::app::WorkbenchSettings::DatabasePath, path);
+    eiha::app::MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    window.setMode(eiha::app::MainWindow::Mode::Explore);
+    eiha::app::ExplorePage* explore = window.explorePage();
+    probeLoop(30.0, [&] { return !explore->browser()->isLoading(); });
+    bool loaded = false;
+    QObject::connect(explore, &eiha::app::ExplorePage::trialLoaded, [&] { loaded = true; });
+    explore->openTrial(trialId);
+    probeLoop(60.0, [&] { return loaded; });
+    if (!loaded) state.SkipWithError("the trial did not load");
+    QSlider* slider = explore->slider();
+    int direction = 1;
+    int64_t moves = 0;
+    slider->setValue(0);
+    const Probe probe = probeLoop(10.0, {}, [&] {
+      int next = slider->value() + 7 * direction;
+      if (next > slider->maximum() || next < 0) {
+        direction = -direction;
+        next = slider->value() + 7 * direction;
+      }
+      slider->setValue(next);
+      ++moves;
+    });
+    report(state, probe.stalls());
+    // One full paint of each view at the last position, ms (what a shown position costs).
+    const auto paint_ms = [](QWidget* widget) {
+      QElapsedTimer painting;
+      painting.start();
+      benchmark::DoNotOptimize(widget->grab());
+      return painting.nsecsElapsed() / 1e6;
+    };
+    state.counters["paint_window_ms"] = paint_ms(&window);
+    state.counters["paint_map_ms"] = paint_ms(explore->map());
+    state.counters["paint_scores_ms"] = paint_ms(explore->scores());
+    state.counters["paint_timeline_ms"] = paint_ms(explore->timeline());
+    QElapsedTimer showing;
+    showing.start();
+    explore->setTime(explore->time_s() / 2);
+    state.counters["set_time_ms"] = showing.nsecsElapsed() / 1e6;
+    state.counters["slider_moves"] = static_cast<double>(moves);
+    state.counters["experiences"] = static_cast<double>(explore->data() ? explore->data()->experiences.size() : 0);
+    state.counters["video_frames"] =
+        static_cast<double>(explore->data() ? explore->data()->robotVideoFrameTimes.size() : 0);
+  }
+}
+BENCHMARK(BM_ExploreSliderScrub)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

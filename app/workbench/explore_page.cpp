@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QPointer>
 #include <QProgressBar>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -35,6 +36,11 @@ namespace eiha::app {
 namespace {
 constexpr double kFrameRate_hz = 10.0;
 constexpr double kDrumWindow_s = 30.0;
+/// While the slider moves, a new position is shown at most every 40 ms (25 per
+/// second): each one repaints the map, the table and the whole-trial plots.
+constexpr int kScrubInterval_ms = 40;
+/// The experience table is rebuilt once the slider rests this long.
+constexpr int kTableSettle_ms = 150;
 }  // namespace
 
 ExplorePage::ExplorePage(QWidget* parent) : QWidget(parent) {
@@ -99,7 +105,21 @@ ExplorePage::ExplorePage(QWidget* parent) : QWidget(parent) {
   splitter_->setSizes({400, 1200});
 
   connect(browser_, &SessionBrowser::trialActivated, this, &ExplorePage::openTrial);
-  connect(slider_, &QSlider::valueChanged, this, [this](int step) { setTime(step / kFrameRate_hz); });
+  scrubTimer_.setSingleShot(true);
+  scrubTimer_.setInterval(kScrubInterval_ms);
+  connect(&scrubTimer_, &QTimer::timeout, this, [this] {
+    if (!pendingStep_) return;
+    const int step = *pendingStep_;
+    pendingStep_.reset();
+    deferTable_ = true;  // the slider is moving: the table follows when it rests
+    setTime(step / kFrameRate_hz);
+    deferTable_ = false;
+    scrubTimer_.start();
+  });
+  tableTimer_.setSingleShot(true);
+  tableTimer_.setInterval(kTableSettle_ms);
+  connect(&tableTimer_, &QTimer::timeout, this, [this] { tableModel_->setRows(std::move(pendingRows_)); });
+  connect(slider_, &QSlider::valueChanged, this, &ExplorePage::scrubTo);
   connect(map_, &widgets::ExperienceMapView::experienceClicked, this, [this](int64_t id) {
     map_->setSelected(id);
     if (const auto row = tableModel_->rowOf(id)) {
@@ -233,8 +253,22 @@ void ExplorePage::show(std::shared_ptr<ExploreData> data) {
   slider_->setEnabled(!data_->frames.empty());
   slider_->setRange(0, data_->frames.empty() ? 0 : static_cast<int>(data_->frames.back().step));
   const double start_s = data_->duration_s();
-  slider_->setValue(static_cast<int>(std::lround(start_s * kFrameRate_hz)));
+  {
+    const QSignalBlocker quiet(slider_);  // shown right here, not through the scrubbing
+    slider_->setValue(static_cast<int>(std::lround(start_s * kFrameRate_hz)));
+  }
+  pendingStep_.reset();
+  scrubTimer_.stop();
   setTime(start_s);
+}
+
+void ExplorePage::scrubTo(int step) {
+  if (scrubTimer_.isActive()) {
+    pendingStep_ = step;  // shown when the interval ends
+    return;
+  }
+  setTime(step / kFrameRate_hz);
+  scrubTimer_.start();
 }
 
 int64_t ExplorePage::shownStep() const {
@@ -322,7 +356,13 @@ void ExplorePage::setTime(double t_s) {
   if (auto it = data_->neighboursByStep.find(step); it != data_->neighboursByStep.end())
     for (const auto& n : it->second) neighbours.push_back(n.experienceId);
   map_->setNeighbours(std::move(neighbours));
-  tableModel_->setRows(std::move(rows));
+  if (deferTable_) {
+    pendingRows_ = std::move(rows);
+    tableTimer_.start();
+  } else {
+    tableTimer_.stop();
+    tableModel_->setRows(std::move(rows));
+  }
 }
 
 void ExplorePage::showVideoFrame(size_t index) {

@@ -3,9 +3,11 @@
 #include <memory>
 #include <optional>
 
+#include <QTimer>
 #include <QWidget>
 
 #include "app/workbench/explore_data.h"
+#include "widgets/experience_table_model.h"
 
 class QLabel;
 class QProgressBar;
@@ -72,6 +74,9 @@ class ExplorePage : public QWidget {
  private:
   void show(std::shared_ptr<ExploreData> data);
   void showVideoFrame(size_t index);
+  /// The slider moved: shown at once, unless the last position was shown less
+  /// than kScrubInterval_ms ago; then the latest position is shown when it ends.
+  void scrubTo(int step);
 
   SessionBrowser* browser_;
   QSplitter* splitter_;
@@ -94,6 +99,13 @@ class ExplorePage : public QWidget {
   std::optional<size_t> requestedVideoFrame_;
   double time_s_ = 0.0;
   int loadGeneration_ = 0;
+  QTimer scrubTimer_;               // single shot: the interval after a position was shown
+  std::optional<int> pendingStep_;  // the slider's latest step not shown yet
+  /// While scrubbing, the table (a model reset and a re-sort of every row) waits
+  /// until the slider has rested for kTableSettle_ms; the map follows at once.
+  QTimer tableTimer_;
+  bool deferTable_ = false;
+  std::vector<widgets::ExperienceTableModel::Row> pendingRows_;
 };
 
 }  // namespace eiha::app
