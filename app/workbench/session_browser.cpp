@@ -130,9 +130,12 @@ void SessionBrowser::showListing(const Listing& listing) {
   }
   const std::vector<sessions::TrialSummary>& summaries = listing.summaries;
   list_->setSortingEnabled(false);
+  QList<QTreeWidgetItem*> items;  // added at once: one layout of the list, not one per trial
+  items.reserve(static_cast<qsizetype>(summaries.size()));
   for (const sessions::TrialSummary& summary : summaries) {
     const sessions::TrialRow& trial = summary.trial;
-    auto* item = new QTreeWidgetItem(list_);
+    auto* item = new QTreeWidgetItem();
+    items.append(item);
     item->setData(IdColumn, Qt::DisplayRole, QVariant::fromValue<qlonglong>(trial.id));
     item->setData(IdColumn, Qt::UserRole, QVariant::fromValue<qlonglong>(trial.id));
     item->setText(StartedColumn, QString::fromStdString(trial.startedAt).left(19).replace('T', ' '));
@@ -148,6 +151,7 @@ void SessionBrowser::showListing(const Listing& listing) {
                                         "everything recorded up to then is kept."));
     }
   }
+  list_->addTopLevelItems(items);
   list_->setSortingEnabled(true);
   list_->sortByColumn(IdColumn, Qt::DescendingOrder);
   QString status = tr("%n trial(s) in %1", "", static_cast<int>(summaries.size())).arg(listing.databasePath);
