@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QPointer>
 #include <QProgressBar>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -13,12 +14,12 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
-
-#include <opencv2/videoio.hpp>
 
 #include "app/workbench/live_batch.h"
 #include "app/workbench/session_browser.h"
+#include "app/workbench/video_frame_reader.h"
 #include "core/action_repertoire.h"
 #include "core/analysis/interaction_log.h"
 #include "core/analysis/turn_analysis.h"
@@ -35,6 +36,11 @@ namespace eiha::app {
 namespace {
 constexpr double kFrameRate_hz = 10.0;
 constexpr double kDrumWindow_s = 30.0;
+/// While the slider moves, a new position is shown at most every 40 ms (25 per
+/// second): each one repaints the map, the table and the whole-trial plots.
+constexpr int kScrubInterval_ms = 40;
+/// The experience table is rebuilt once the slider rests this long.
+constexpr int kTableSettle_ms = 150;
 }  // namespace
 
 ExplorePage::ExplorePage(QWidget* parent) : QWidget(parent) {
@@ -99,7 +105,21 @@ ExplorePage::ExplorePage(QWidget* parent) : QWidget(parent) {
   splitter_->setSizes({400, 1200});
 
   connect(browser_, &SessionBrowser::trialActivated, this, &ExplorePage::openTrial);
-  connect(slider_, &QSlider::valueChanged, this, [this](int step) { setTime(step / kFrameRate_hz); });
+  scrubTimer_.setSingleShot(true);
+  scrubTimer_.setInterval(kScrubInterval_ms);
+  connect(&scrubTimer_, &QTimer::timeout, this, [this] {
+    if (!pendingStep_) return;
+    const int step = *pendingStep_;
+    pendingStep_.reset();
+    deferTable_ = true;  // the slider is moving: the table follows when it rests
+    setTime(step / kFrameRate_hz);
+    deferTable_ = false;
+    scrubTimer_.start();
+  });
+  tableTimer_.setSingleShot(true);
+  tableTimer_.setInterval(kTableSettle_ms);
+  connect(&tableTimer_, &QTimer::timeout, this, [this] { tableModel_->setRows(std::move(pendingRows_)); });
+  connect(slider_, &QSlider::valueChanged, this, &ExplorePage::scrubTo);
   connect(map_, &widgets::ExperienceMapView::experienceClicked, this, [this](int64_t id) {
     map_->setSelected(id);
     if (const auto row = tableModel_->rowOf(id)) {
@@ -169,10 +189,16 @@ void ExplorePage::show(std::shared_ptr<ExploreData> data) {
                       .arg(data_->frames.size())
                       .arg(data_->experiences.size()));
   video_.reset();
-  decodedVideoFrame_.reset();
+  displayedVideoFrame_.reset();
+  requestedVideoFrame_.reset();
   if (!data_->robotVideoPath.isEmpty()) {
-    video_ = std::make_unique<cv::VideoCapture>(data_->robotVideoPath.toStdString());
-    if (!video_->isOpened()) video_.reset();
+    video_ = std::make_unique<VideoFrameReader>(data_->robotVideoPath);
+    connect(video_.get(), &VideoFrameReader::frameDecoded, this, [this](qulonglong index, const QImage& image) {
+      // Only the frame of the time shown now; an older one still on its way is ignored.
+      if (!shownVideoFrame_ || *shownVideoFrame_ != index) return;
+      displayedVideoFrame_ = static_cast<size_t>(index);
+      camera_->setImage(image);
+    });
   }
   // Whole-trial views with a cursor.
   scores_->clear();
@@ -227,8 +253,22 @@ void ExplorePage::show(std::shared_ptr<ExploreData> data) {
   slider_->setEnabled(!data_->frames.empty());
   slider_->setRange(0, data_->frames.empty() ? 0 : static_cast<int>(data_->frames.back().step));
   const double start_s = data_->duration_s();
-  slider_->setValue(static_cast<int>(std::lround(start_s * kFrameRate_hz)));
+  {
+    const QSignalBlocker quiet(slider_);  // shown right here, not through the scrubbing
+    slider_->setValue(static_cast<int>(std::lround(start_s * kFrameRate_hz)));
+  }
+  pendingStep_.reset();
+  scrubTimer_.stop();
   setTime(start_s);
+}
+
+void ExplorePage::scrubTo(int step) {
+  if (scrubTimer_.isActive()) {
+    pendingStep_ = step;  // shown when the interval ends
+    return;
+  }
+  setTime(step / kFrameRate_hz);
+  scrubTimer_.start();
 }
 
 int64_t ExplorePage::shownStep() const {
@@ -281,10 +321,13 @@ void ExplorePage::setTime(double t_s) {
       mass = 0;
       auto observed = data_->observations.find(e.id);
       if (observed != data_->observations.end()) {
-        for (const auto& o : observed->second) {
-          if (o.step > step) break;
-          value = o.value;
-          mass = o.mass;
+        // The last observation at or before `step` (they are in step order).
+        const auto& list = observed->second;
+        const auto after = std::upper_bound(list.begin(), list.end(), step,
+                                            [](int64_t s, const ExploreData::Observation& o) { return s < o.step; });
+        if (after != list.begin()) {
+          value = std::prev(after)->value;
+          mass = std::prev(after)->mass;
         }
       }
     }
@@ -313,18 +356,19 @@ void ExplorePage::setTime(double t_s) {
   if (auto it = data_->neighboursByStep.find(step); it != data_->neighboursByStep.end())
     for (const auto& n : it->second) neighbours.push_back(n.experienceId);
   map_->setNeighbours(std::move(neighbours));
-  tableModel_->setRows(std::move(rows));
+  if (deferTable_) {
+    pendingRows_ = std::move(rows);
+    tableTimer_.start();
+  } else {
+    tableTimer_.stop();
+    tableModel_->setRows(std::move(rows));
+  }
 }
 
 void ExplorePage::showVideoFrame(size_t index) {
-  if (!video_ || decodedVideoFrame_ == index) return;
-  if (!decodedVideoFrame_ || *decodedVideoFrame_ + 1 != index)
-    video_->set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(index));
-  cv::Mat bgr;
-  if (!video_->read(bgr) || bgr.empty()) return;
-  decodedVideoFrame_ = index;
-  camera_->setImage(
-      QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888).copy());
+  if (!video_ || displayedVideoFrame_ == index || requestedVideoFrame_ == index) return;
+  requestedVideoFrame_ = index;
+  video_->request(index);  // decoded on the reader thread; shown when it arrives
 }
 
 }  // namespace eiha::app
