@@ -12,6 +12,16 @@ endif()
 
 option(EIHA_BUILD_TESTS "Build the unit tests" ON)
 option(EIHA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# libFuzzer targets in fuzz/ (clang only; scripts/fuzz builds them in build-fuzz/).
+# Every project library is then compiled with AddressSanitizer and fuzzer coverage.
+option(EIHA_FUZZ "Build the libFuzzer targets (clang, AddressSanitizer)" OFF)
+if(EIHA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "EIHA_FUZZ needs clang (e.g. CXX=clang++-15)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address)
+endif()
 
 include(cmake/EihaTargets.cmake)
 
@@ -43,4 +53,7 @@ if(EIHA_BUILD_TESTS)
 endif()
 if(EIHA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(EIHA_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -22,11 +22,41 @@ Q_LOGGING_CATEGORY(lc_drum, "eiha.devices.drum")
 
 namespace eiha::devices {
 
+namespace {
+
+/// An RtMidi input on the first MIDI system that works. RtMidi's own default
+/// tries ALSA's sequencer first and throws when it is absent (no /dev/snd/seq)
+/// without trying JACK, so each compiled API is tried here: the first with input
+/// ports wins, else the first that opened. `api` given: that API only.
+/// Throws RtMidiError naming every API's failure when none opens.
+std::unique_ptr<RtMidiIn> openMidiInput(RtMidi::Api api = RtMidi::UNSPECIFIED) {
+  std::vector<RtMidi::Api> apis{api};
+  if (api == RtMidi::UNSPECIFIED) RtMidi::getCompiledApi(apis);
+  std::unique_ptr<RtMidiIn> firstOpened;
+  std::string failures;
+  for (const RtMidi::Api candidate : apis) {
+    try {
+      auto input = std::make_unique<RtMidiIn>(candidate, "eiha drum");
+      if (input->getPortCount() > 0) return input;
+      if (!firstOpened) firstOpened = std::move(input);
+    } catch (const RtMidiError& error) {
+      if (!failures.empty()) failures += "; ";
+      failures += RtMidi::getApiDisplayName(candidate);
+      failures += ": ";
+      failures += error.getMessage();
+    }
+  }
+  if (firstOpened) return firstOpened;
+  throw RtMidiError(failures.empty() ? "no MIDI API compiled into RtMidi" : failures, RtMidiError::DRIVER_ERROR);
+}
+
+}  // namespace
+
 std::vector<std::string> listMidiInputPorts() {
   try {
-    RtMidiIn input;
+    const auto input = openMidiInput();
     std::vector<std::string> ports;
-    for (unsigned i = 0; i < input.getPortCount(); ++i) ports.push_back(input.getPortName(i));
+    for (unsigned i = 0; i < input->getPortCount(); ++i) ports.push_back(input->getPortName(i));
     return ports;
   } catch (const RtMidiError& error) {
     throw std::runtime_error("no MIDI system: " + error.getMessage());
@@ -70,7 +100,8 @@ class MidiDrumWorker : public DrumWorker {
       connect(checkTimer_, &QTimer::timeout, this, [this] { checkPort(); });
     }
     try {
-      input_ = std::make_unique<RtMidiIn>();
+      input_ = openMidiInput();
+      api_ = input_->getCurrentApi();
       int chosen = -1;
       for (unsigned i = 0; i < input_->getPortCount(); ++i) {
         if (config_.name.empty() || input_->getPortName(i).find(config_.name) != std::string::npos) {
@@ -127,9 +158,9 @@ class MidiDrumWorker : public DrumWorker {
 
   void checkPort() {
     try {
-      RtMidiIn probe;
-      for (unsigned i = 0; i < probe.getPortCount(); ++i) {
-        if (probe.getPortName(i) == portName_) return;
+      const auto probe = openMidiInput(api_);
+      for (unsigned i = 0; i < probe->getPortCount(); ++i) {
+        if (probe->getPortName(i) == portName_) return;
       }
     } catch (const RtMidiError&) {
     }
@@ -138,6 +169,7 @@ class MidiDrumWorker : public DrumWorker {
   }
 
   std::unique_ptr<RtMidiIn> input_;
+  RtMidi::Api api_ = RtMidi::UNSPECIFIED;  // the MIDI system input_ was opened on
   MidiParser parser_;
   std::string portName_;
   QTimer* checkTimer_ = nullptr;

@@ -42,10 +42,14 @@ PupilDecoded<T> failure(PupilMessageError error, std::string reason) {
 }
 
 /// Unpacks a whole payload into `handle`; an error text when it is not one complete msgpack object.
+/// Every element takes at least one byte, so no container of a well-formed payload counts more
+/// than `size`: the limit refuses a header that claims more (msgpack allocates the count up
+/// front, 24 bytes per element: 5 bytes could otherwise ask for 96 GiB).
 std::optional<std::string> unpackAll(const void* data, size_t size, msgpack::object_handle& handle) {
   try {
     std::size_t offset = 0;
-    handle = msgpack::unpack(static_cast<const char*>(data), size, offset);
+    const msgpack::unpack_limit limit(size, size, size, size, size, 64);
+    handle = msgpack::unpack(static_cast<const char*>(data), size, offset, nullptr, nullptr, limit);
     if (offset != size) return "trailing bytes after msgpack object";
     return std::nullopt;
   } catch (const std::exception& error) {
