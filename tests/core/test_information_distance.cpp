@@ -4,18 +4,14 @@
 #include <random>
 
 #include "core/information_distance.h"
+#include "tests/core/support_windows.h"
 
 using namespace eiha::core;
 
 namespace {
 
-using Series = std::vector<std::vector<uint8_t>>;  // [variable][sample]
-
-ExperienceWindow windowOf(const Series& s) {
-  std::vector<uint8_t> bins;
-  for (const auto& v : s) bins.insert(bins.end(), v.begin(), v.end());
-  return ExperienceWindow(s.size(), s.front().size(), bins);
-}
+using test_support::Series;
+using test_support::windowOf;
 
 Series randomSeries(std::mt19937& rng, size_t variables, size_t h, int bins, double constantFraction) {
   std::uniform_int_distribution<int> bin(0, bins - 1);
