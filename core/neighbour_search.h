@@ -1,9 +1,12 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
+#include "core/distance_kernel.h"
 #include "core/experience.h"
 
 namespace eiha::core {
@@ -27,17 +30,85 @@ class NeighbourSearch {
                                          const std::function<bool(const Experience&)>& accept) const = 0;
 };
 
-/// Exact search comparing the query with every stored experience.
+/// How LinearScanSearch scans.
+struct LinearScanOptions {
+  /// Threads per query (the calling one included). Spaces smaller than
+  /// kMinPerThread experiences per thread are scanned by the calling thread alone.
+  int threads = 1;
+  static constexpr size_t kMinPerThread = 4096;
+  /// Skip candidates whose marginal-entropy lower bound exceeds the current k-th distance.
+  bool lowerBound = true;
+  /// The kernel's instruction-set path (the CPU's fastest by default).
+  kernel::Path path = kernel::selectedPath();
+};
+
+/// Counters of the candidates LinearScanSearch looked at (since construction).
+struct SearchStatistics {
+  uint64_t queries = 0;
+  uint64_t candidates = 0;  ///< stored experiences compared with a query (the query itself excluded)
+  uint64_t pruned = 0;      ///< of those, skipped by the lower bound without computing the distance
+  double prunedFraction() const { return candidates ? static_cast<double>(pruned) / static_cast<double>(candidates) : 0.0; }
+};
+
+/// Exact search comparing the query with every stored experience, over packed
+/// bit-plane copies of the windows (kernel::record; about 0.8 KB per experience at
+/// 107 variables and h = 20) with the bit-sliced kernel, whose distances are those of
+/// InformationDistance bit for bit.
+///
+/// Lower bound. For one variable, with the plug-in entropies of the h samples,
+///   d_k = H(X|Y) + H(Y|X) = 2 H(X,Y) - H(X) - H(Y) >= 2 max(H(X), H(Y)) - H(X) - H(Y) = |H(X) - H(Y)|
+/// because a joint entropy is at least either marginal (H(X,Y) = H(X) + H(Y|X), H(Y|X) >= 0).
+/// This holds for any joint distribution, so for the empirical one the engine uses, and
+/// also in the branches where one side is constant (there d_k = H(other) exactly). With
+/// H(X_k) = log2 h - S_k / h the bound on the distance, the mean of d_k, is
+///   D >= (1 / (N h)) sum_k |S_X,k - S_Y,k|.
+/// The S_k are stored as q_k = round(S_k * scale), |S_k - q_k / scale| <= 1 / (2 scale),
+/// so |S_X,k - S_Y,k| >= (|q_X,k - q_Y,k| - 1) / scale and
+///   D >= (sum_k |q_X,k - q_Y,k| - N) / (scale N h).
+/// A candidate is skipped when this exceeds the current k-th best distance (or the
+/// radius) by more than 1e-9, far above the rounding of D (~1e-14): a skipped candidate
+/// could never have been a hit, so the results are exactly the full scan's.
+///
+/// Windows above kernel::kMaxPackedHorizon samples are compared with
+/// InformationDistance directly. With threads > 1 the filter `accept` is called from
+/// two threads at once and must be safe for that. Not thread safe otherwise.
 class LinearScanSearch final : public NeighbourSearch {
  public:
+  explicit LinearScanSearch(LinearScanOptions options = {});
+
   void insert(const Experience* experience) override;
   void remove(ExperienceId id) override;
-  size_t size() const override { return items_.size(); }
+  size_t size() const override { return slots_.size(); }
   std::vector<SearchHit> nearest(const Experience& query, size_t k, double maxDistance,
                                  const std::function<bool(const Experience&)>& accept) const override;
 
+  const SearchStatistics& statistics() const { return statistics_; }
+  /// Bytes of packed window storage (live records) per stored experience.
+  double packedBytesPerExperience() const;
+
  private:
-  std::vector<const Experience*> items_;  // in insertion (= id) order
+  struct Slot {
+    const Experience* experience;
+    ExperienceId id;
+    size_t offset;  ///< into arena_ (32-bit words)
+    size_t words;
+  };
+  struct RangeResult;
+  RangeResult scan(const kernel::ExpandedQuery& query, ExperienceId queryId, size_t begin, size_t end, size_t k,
+                   double maxDistance, const std::function<bool(const Experience&)>& accept) const;
+  std::vector<SearchHit> nearestUnpacked(const Experience& query, size_t k, double maxDistance,
+                                         const std::function<bool(const Experience&)>& accept) const;
+  void compact();
+
+  LinearScanOptions options_;
+  bool packed_ = true;  ///< false once a window above kMaxPackedHorizon samples is stored
+  size_t variables_ = 0;
+  size_t horizon_ = 0;
+  std::vector<Slot> slots_;
+  std::unordered_map<ExperienceId, size_t> slotOf_;
+  std::vector<uint32_t> arena_;
+  size_t liveWords_ = 0;
+  mutable SearchStatistics statistics_;
 };
 
 }  // namespace eiha::core

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
+#include <set>
 
 #include "core/information_distance.h"
 #include "core/neighbour_search.h"
@@ -46,4 +48,154 @@ TEST(LinearScanSearch, KNearestBelowRadiusInOrder) {
   search.remove(all[0].second);
   EXPECT_EQ(search.size(), 199u);
   EXPECT_EQ(search.nearest(query, 1, 1e9, nullptr).front().experience->id, all[1].second);
+}
+
+namespace {
+
+/// Experiences around a few prototypes (each variable of a prototype re-drawn with
+/// probability `noise`), so that near and far candidates both occur and the bound prunes.
+std::vector<std::unique_ptr<Experience>> clusteredPool(std::mt19937& rng, size_t count, size_t vars, size_t h,
+                                                       double noise) {
+  std::vector<std::vector<uint8_t>> prototypes;
+  for (int p = 0; p < 5; ++p) {
+    std::vector<uint8_t> bins(vars * h);
+    for (size_t k = 0; k < vars; ++k) {
+      const unsigned spread = 1 + rng() % 4;
+      const unsigned base = rng() % 8;
+      for (size_t j = 0; j < h; ++j) bins[k * h + j] = static_cast<uint8_t>((base + rng() % spread) % 8);
+    }
+    prototypes.push_back(bins);
+  }
+  std::vector<std::unique_ptr<Experience>> pool;
+  std::bernoulli_distribution redraw(noise);
+  for (size_t i = 0; i < count; ++i) {
+    std::vector<uint8_t> bins = prototypes[rng() % prototypes.size()];
+    for (size_t k = 0; k < vars; ++k)
+      if (redraw(rng))
+        for (size_t j = 0; j < h; ++j) bins[k * h + j] = static_cast<uint8_t>(rng() % 8);
+    auto e = std::make_unique<Experience>();
+    e->id = static_cast<ExperienceId>(i + 1);
+    e->createdStep = static_cast<int64_t>(i);
+    e->window = ExperienceWindow(vars, h, bins);
+    pool.push_back(std::move(e));
+  }
+  return pool;
+}
+
+/// The expected hits worked out independently: every distance, fully sorted by (distance, id).
+std::vector<std::pair<double, ExperienceId>> fullSort(const std::vector<std::unique_ptr<Experience>>& pool,
+                                                      const Experience& query, size_t k, double radius,
+                                                      const std::function<bool(const Experience&)>& accept,
+                                                      const std::set<ExperienceId>& removed) {
+  std::vector<std::pair<double, ExperienceId>> all;
+  for (const auto& e : pool) {
+    if (e->id == query.id || removed.count(e->id) || (accept && !accept(*e))) continue;
+    const double d = InformationDistance::distance(query.window, e->window);
+    if (d < radius) all.push_back({d, e->id});
+  }
+  std::sort(all.begin(), all.end());
+  if (all.size() > k) all.resize(k);
+  return all;
+}
+
+struct ScanCase {
+  kernel::Path path;
+  int threads;
+  bool lowerBound;
+};
+
+class PackedScan : public ::testing::TestWithParam<ScanCase> {
+ protected:
+  void SetUp() override {
+    const std::string reason = kernel::unsupportedReason(GetParam().path);
+    if (!reason.empty()) {
+      std::cout << "skipping the " << kernel::pathName(GetParam().path) << " path: " << reason << "\n";
+      GTEST_SKIP() << reason;
+    }
+  }
+};
+
+}  // namespace
+
+// The packed scan (every path, one or two threads, with and without the bound) returns the
+// full sort's hits with bit-identical distances, for several k, radii and filters, and
+// after removals that compact the packed storage. 9 000 experiences: two threads engage.
+TEST_P(PackedScan, ReturnsTheFullSortsHits) {
+  std::mt19937 rng(41);
+  auto pool = clusteredPool(rng, 9000, 16, 20, 0.15);
+  LinearScanSearch search({GetParam().threads, GetParam().lowerBound, GetParam().path});
+  for (const auto& e : pool) search.insert(e.get());
+  std::set<ExperienceId> removed;
+  auto settledBefore = [](int64_t step) { return [step](const Experience& e) { return e.createdStep < step; }; };
+  for (int round = 0; round < 2; ++round) {
+    for (size_t q : {17u, 4500u, 8999u}) {
+      const Experience& query = *pool[q];
+      for (size_t k : {1u, 6u, 100u}) {
+        for (double radius : {0.3, 3.0, 1e9}) {
+          for (bool filtered : {false, true}) {
+            const std::function<bool(const Experience&)> accept =
+                filtered ? std::function<bool(const Experience&)>(settledBefore(6000)) : nullptr;
+            const auto expected = fullSort(pool, query, k, radius, accept, removed);
+            const auto hits = search.nearest(query, k, radius, accept);
+            ASSERT_EQ(hits.size(), expected.size()) << "query " << q << " k " << k << " radius " << radius;
+            for (size_t i = 0; i < hits.size(); ++i) {
+              ASSERT_EQ(hits[i].experience->id, expected[i].second);
+              ASSERT_EQ(hits[i].distance, expected[i].first);
+            }
+          }
+        }
+      }
+    }
+    // Remove two thirds (odd ids and every third even one): the storage compacts.
+    for (const auto& e : pool)
+      if ((e->id % 2 == 1 || e->id % 3 == 0) && e->id != 1 && e->id != 18 && e->id != 4501 && e->id != 9000) {
+        search.remove(e->id);
+        removed.insert(e->id);
+      }
+    EXPECT_EQ(search.size(), pool.size() - removed.size());
+  }
+  if (GetParam().lowerBound) EXPECT_GT(search.statistics().pruned, 0u);
+  else EXPECT_EQ(search.statistics().pruned, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Search, PackedScan,
+                         ::testing::Values(ScanCase{kernel::Path::Portable, 1, true},
+                                           ScanCase{kernel::Path::Portable, 2, false},
+                                           ScanCase{kernel::Path::Avx2, 2, true},
+                                           ScanCase{kernel::Path::Avx512, 1, true},
+                                           ScanCase{kernel::Path::Avx512, 2, true},
+                                           ScanCase{kernel::Path::Avx512, 1, false}),
+                         [](const ::testing::TestParamInfo<ScanCase>& info) {
+                           std::string name = kernel::pathName(info.param.path);
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name + "_threads" + std::to_string(info.param.threads) +
+                                  (info.param.lowerBound ? "_bound" : "_nobound");
+                         });
+
+// 107 variables, h = 20: the packed record is 27 + 54 words of counts and quantised
+// marginals plus one 4-byte mask per present bin but the last; here every variable has
+// exactly 2 bins (0/1 alternating), so 81 + 107 words = 752 bytes.
+TEST(LinearScanSearch, PackedStorageIsCountedPerExperience) {
+  std::vector<uint8_t> bins(107 * 20);
+  for (size_t i = 0; i < bins.size(); ++i) bins[i] = static_cast<uint8_t>(i % 2);
+  Experience e;
+  e.id = 1;
+  e.window = ExperienceWindow(107, 20, bins);
+  LinearScanSearch search;
+  search.insert(&e);
+  EXPECT_DOUBLE_EQ(search.packedBytesPerExperience(), 752.0);
+}
+
+// Windows above 32 samples are compared unpacked, with the same results.
+TEST(LinearScanSearch, LongWindowsAreSearchedUnpacked) {
+  std::mt19937 rng(43);
+  auto pool = clusteredPool(rng, 300, 8, 40, 0.3);
+  LinearScanSearch search;
+  for (const auto& e : pool) search.insert(e.get());
+  const auto expected = fullSort(pool, *pool[3], 6, 3.0, nullptr, {});
+  const auto hits = search.nearest(*pool[3], 6, 3.0, nullptr);
+  ASSERT_EQ(hits.size(), expected.size());
+  for (size_t i = 0; i < hits.size(); ++i) EXPECT_EQ(hits[i].experience->id, expected[i].second);
+  EXPECT_EQ(search.packedBytesPerExperience(), 0.0);
 }
