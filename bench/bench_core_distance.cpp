@@ -3,12 +3,18 @@
 // BM_DistanceFast vs BM_DistanceReference: pairs of 107-variable, 20-frame windows per
 // second for the integer-count kernel with cached marginals and for the plain
 // probability/log2 implementation, measured in the same run (items_per_second).
-// BM_NeighbourQuery: one current experience against N stored ones (k = 6, R = 3).
+// BM_DistanceKernel/<path>: the bit-sliced kernel (the query expanded once, the same 256
+// windows packed in blocks of 8) on each instruction-set path this CPU has.
+// BM_NeighbourQuery/N/threads: one current experience against N stored ones (k = 6,
+// R = 3), exact, with the per-query p50 / p99 / max and the fraction the bound pruned.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <random>
 
+#include "core/distance_kernel.h"
 #include "core/information_distance.h"
 #include "core/neighbour_search.h"
 
@@ -80,24 +86,122 @@ void BM_DistanceReference(benchmark::State& state) {
 }
 BENCHMARK(BM_DistanceReference);
 
+void BM_DistanceKernel(benchmark::State& state) {
+  const auto path = static_cast<kernel::Path>(state.range(0));
+  state.SetLabel(kernel::pathName(path));
+  if (!kernel::unsupportedReason(path).empty()) {
+    state.SkipWithError(kernel::unsupportedReason(path).c_str());
+    return;
+  }
+  // The pool's 256 windows packed in 32 blocks; each query (expanded once) against all of them.
+  const Pool& p = pool();
+  kernel::WindowBlocks blocks(kVariables, kHorizon);
+  for (const ExperienceWindow& w : p.windows) blocks.append(w);
+  std::vector<kernel::ExpandedQuery> queries;
+  for (const ExperienceWindow& w : p.windows) queries.emplace_back(w);
+  const kernel::WindowBlocks::View view = blocks.view();
+  std::vector<double> scratch(2 * kernel::kLanes * kVariables);
+  double out[kernel::kLanes];
+  size_t i = 0;
+  double sink = 0.0;
+  for (auto _ : state) {
+    const kernel::ExpandedQuery& q = queries[(i / blocks.blocks()) & 255];
+    kernel::blockDistances(path, q, view, i % blocks.blocks(), out, scratch.data());
+    sink += out[0];
+    ++i;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kernel::kLanes));
+}
+BENCHMARK(BM_DistanceKernel)
+    ->Arg(static_cast<int>(kernel::Path::Portable))
+    ->Arg(static_cast<int>(kernel::Path::Avx2))
+    ->Arg(static_cast<int>(kernel::Path::Avx512));
+
+/// N stored experiences (packed; their unpacked windows dropped after insertion, as the
+/// search no longer needs them) and 64 queries, shared by the query benchmarks.
+struct StoredSpace {
+  std::vector<std::unique_ptr<Experience>> stored;
+  std::vector<std::unique_ptr<Experience>> queries;
+  LinearScanSearch search;
+  StoredSpace(size_t n, int threads) : search(LinearScanOptions{threads, true, kernel::selectedPath()}) {
+    std::mt19937 rng(7);
+    std::vector<ExperienceWindow> distinct;
+    for (size_t i = 0; i < 4096; ++i) distinct.push_back(toWindow(realisticSeries(rng)));
+    for (size_t i = 0; i < n; ++i) {
+      auto e = std::make_unique<Experience>();
+      e->id = static_cast<ExperienceId>(i + 1);
+      e->window = i < distinct.size() ? distinct[i] : toWindow(realisticSeries(rng));
+      search.insert(e.get());
+      e->window = ExperienceWindow();
+      stored.push_back(std::move(e));
+    }
+    for (size_t i = 0; i < 64; ++i) {
+      auto e = std::make_unique<Experience>();
+      e->id = static_cast<ExperienceId>(n + i + 1);
+      e->window = toWindow(realisticSeries(rng));
+      queries.push_back(std::move(e));
+    }
+  }
+};
+
 void BM_NeighbourQuery(benchmark::State& state) {
+  const size_t n = static_cast<size_t>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  StoredSpace space(n, threads);
+  std::vector<double> ms;
+  size_t q = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(space.search.nearest(*space.queries[q++ % 64], 6, 3.0, nullptr));
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  auto at = [&](double f) { return ms[std::min(ms.size() - 1, static_cast<size_t>(f * static_cast<double>(ms.size())))]; };
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
+  state.counters["stored"] = static_cast<double>(n);
+  state.counters["p50_ms"] = at(0.50);
+  state.counters["p99_ms"] = at(0.99);
+  state.counters["max_ms"] = ms.back();
+  const SearchStatistics& statistics = space.search.statistics();
+  state.counters["pruned"] = statistics.prunedFraction();
+  state.counters["blocks_skipped"] =
+      statistics.blocks ? static_cast<double>(statistics.blocksSkipped) / static_cast<double>(statistics.blocks) : 0.0;
+  state.counters["bytes_per_exp"] = space.search.packedBytesPerExperience();
+}
+BENCHMARK(BM_NeighbourQuery)
+    ->Args({100, 1})
+    ->Args({1000, 1})
+    ->Args({10000, 1})
+    ->Args({100000, 1})
+    ->Args({100000, 2})
+    ->Args({1000000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+/// The previous search (InformationDistance on every stored window) as the same-run baseline.
+void BM_NeighbourQueryUnpacked(benchmark::State& state) {
   const size_t n = static_cast<size_t>(state.range(0));
   std::mt19937 rng(7);
   std::vector<std::unique_ptr<Experience>> experiences;
-  LinearScanSearch search;
   for (size_t i = 0; i < n + 1; ++i) {
     auto e = std::make_unique<Experience>();
     e->id = static_cast<ExperienceId>(i + 1);
     e->window = toWindow(realisticSeries(rng));
-    if (i < n) search.insert(e.get());
     experiences.push_back(std::move(e));
   }
   const Experience& query = *experiences.back();
-  for (auto _ : state) benchmark::DoNotOptimize(search.nearest(query, 6, 3.0, nullptr));
+  for (auto _ : state) {
+    std::vector<SearchHit> hits;
+    for (size_t i = 0; i < n; ++i) {
+      const double d = InformationDistance::distance(query.window, experiences[i]->window);
+      if (d < 3.0) hits.push_back({experiences[i].get(), d});
+    }
+    benchmark::DoNotOptimize(hits);
+  }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
-  state.counters["stored"] = static_cast<double>(n);
 }
-BENCHMARK(BM_NeighbourQuery)->Arg(100)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_NeighbourQueryUnpacked)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -17,7 +17,7 @@ bool cpuHas(Path path) {
       return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
     case Path::Avx512:
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vpopcntdq") &&
-             __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("popcnt");
+             __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("popcnt");
   }
   return false;
 }
@@ -26,6 +26,15 @@ Path chooseFastest() {
   if (cpuHas(Path::Avx512)) return Path::Avx512;
   if (cpuHas(Path::Avx2)) return Path::Avx2;
   return Path::Portable;
+}
+
+void checkPackable(const ExperienceWindow& window) {
+  if (window.horizon() > kMaxPackedHorizon || !window.hasMasks())
+    throw std::invalid_argument("windows above " + std::to_string(kMaxPackedHorizon) + " samples are not bit-sliced");
+}
+
+uint8_t quantise(double marginalTerm, double scale) {
+  return static_cast<uint8_t>(std::lround(marginalTerm * scale));
 }
 
 }  // namespace
@@ -45,7 +54,7 @@ const char* pathName(Path path) {
 std::string unsupportedReason(Path path) {
   if (cpuHas(path)) return {};
   if (path == Path::Avx2) return "CPU lacks avx2 or popcnt";
-  return "CPU lacks avx512f, avx512bw or avx512vpopcntdq";
+  return "CPU lacks avx512f, avx512bw, avx512vl or avx512vpopcntdq";
 }
 
 std::vector<Path> availablePaths() {
@@ -63,48 +72,105 @@ Path selectedPath() {
 double quantisationScale(size_t horizon) {
   const double h = static_cast<double>(horizon);
   const double largest = h * std::log2(h);  // S_k <= h log2 h (all samples in one bin)
-  double scale = 32768.0;
-  while (scale > 1.0 && largest * scale >= 65535.0) scale /= 2.0;
+  double scale = 64.0;
+  while (largest * scale > 255.0) scale /= 2.0;
   return scale;
 }
 
-namespace record {
+// ---- WindowBlocks ----
 
-size_t countWords(size_t variables) { return (variables + 3) / 4; }
-size_t quantisedWordsOffset(size_t variables) { return countWords(variables); }
-size_t maskWordsOffset(size_t variables) { return countWords(variables) + (variables + 1) / 2; }
-
-size_t words(const ExperienceWindow& window) {
-  size_t masks = 0;
-  for (size_t k = 0; k < window.variables(); ++k) masks += window.maskCount(k) - 1;
-  return maskWordsOffset(window.variables()) + masks;
+WindowBlocks::WindowBlocks(size_t variables, size_t horizon) : variables_(variables), horizon_(horizon) {
+  if (horizon_ == 0 || horizon_ > kMaxPackedHorizon)
+    throw std::invalid_argument("windows of " + std::to_string(horizon_) + " samples are not bit-sliced");
 }
 
-void append(const ExperienceWindow& window, std::vector<uint32_t>& out) {
-  if (window.horizon() > kMaxPackedHorizon || !window.hasMasks())
-    throw std::invalid_argument("windows above 32 samples are not bit-sliced");
-  const size_t n = window.variables();
-  const size_t start = out.size();
-  out.resize(start + words(window), 0u);
-  uint8_t* counts = reinterpret_cast<uint8_t*>(out.data() + start);
-  uint16_t* quantised = reinterpret_cast<uint16_t*>(out.data() + start + quantisedWordsOffset(n));
-  uint32_t* masks = out.data() + start + maskWordsOffset(n);
-  const double scale = quantisationScale(window.horizon());
-  for (size_t k = 0; k < n; ++k) {
-    const size_t nb = window.maskCount(k);
-    counts[k] = static_cast<uint8_t>(nb);
-    quantised[k] = static_cast<uint16_t>(std::lround(window.marginalTerm(k) * scale));
-    const uint64_t* m = window.masksBegin(k);
-    for (size_t t = 0; t + 1 < nb; ++t) *masks++ = static_cast<uint32_t>(m[t]);
+void WindowBlocks::append(const ExperienceWindow& window) {
+  checkPackable(window);
+  if (window.variables() != variables_ || window.horizon() != horizon_)
+    throw std::invalid_argument("experience windows differ in shape");
+  if (count_ % kLanes == 0) {
+    words_.resize(words_.size() + variables_ * kLanes, 0);
+    quantised_.resize(quantised_.size() + variables_ * kLanes, 0);
   }
+  const size_t block = count_ / kLanes, lane = count_ % kLanes;
+  const double scale = quantisationScale(horizon_);
+  std::vector<uint32_t> overflow;
+  for (size_t k = 0; k < variables_; ++k) {
+    const size_t nb = window.maskCount(k);
+    const uint64_t* m = window.masksBegin(k);
+    uint64_t word = 0;
+    if (nb > kSlots) {
+      word = detail::kOverflowBit;
+      overflow.push_back(static_cast<uint32_t>(nb));
+      for (size_t t = 0; t < nb; ++t) overflow.push_back(static_cast<uint32_t>(m[t]));
+    } else {
+      for (size_t t = 0; t + 1 < nb; ++t) word |= m[t] << (t * horizon_);
+    }
+    const size_t at = (block * variables_ + k) * kLanes + lane;
+    words_[at] = word;
+    quantised_[at] = quantise(window.marginalTerm(k), scale);
+  }
+  overflow_.push_back(std::move(overflow));
+  overflowDirty_ = true;
+  ++count_;
 }
 
-}  // namespace record
+void WindowBlocks::moveLastTo(size_t index) {
+  if (index >= count_) throw std::out_of_range("no stored window at that index");
+  const size_t last = count_ - 1;
+  if (index != last) {
+    const size_t lb = last / kLanes, ll = last % kLanes, ib = index / kLanes, il = index % kLanes;
+    for (size_t k = 0; k < variables_; ++k) {
+      words_[(ib * variables_ + k) * kLanes + il] = words_[(lb * variables_ + k) * kLanes + ll];
+      quantised_[(ib * variables_ + k) * kLanes + il] = quantised_[(lb * variables_ + k) * kLanes + ll];
+    }
+    overflow_[index] = std::move(overflow_[last]);
+  }
+  // The vacated lane reads as constant variables without overflow (lanes past size() are computed too).
+  const size_t lb = last / kLanes, ll = last % kLanes;
+  for (size_t k = 0; k < variables_; ++k) words_[(lb * variables_ + k) * kLanes + ll] = 0;
+  overflow_.pop_back();
+  --count_;
+  if (count_ % kLanes == 0) {
+    words_.resize(blocks() * variables_ * kLanes);
+    quantised_.resize(blocks() * variables_ * kLanes);
+  }
+  overflowDirty_ = true;
+}
+
+double WindowBlocks::bytesPerWindow() const {
+  if (count_ == 0) return 0.0;
+  double bytes = static_cast<double>(count_ * variables_ * (sizeof(uint64_t) + sizeof(uint8_t)));
+  for (const auto& o : overflow_) bytes += static_cast<double>(sizeof(o) + o.size() * sizeof(uint32_t));
+  return bytes / static_cast<double>(count_);
+}
+
+WindowBlocks::View WindowBlocks::view() const {
+  if (overflowDirty_) {
+    overflowStart_.assign(blocks() * kLanes, detail::kNoOverflow);
+    overflowData_.clear();
+    for (size_t i = 0; i < count_; ++i) {
+      if (overflow_[i].empty()) continue;
+      overflowStart_[i] = static_cast<uint32_t>(overflowData_.size());
+      overflowData_.insert(overflowData_.end(), overflow_[i].begin(), overflow_[i].end());
+    }
+    overflowDirty_ = false;
+  }
+  View v;
+  v.variables = static_cast<uint32_t>(variables_);
+  v.horizon = static_cast<uint32_t>(horizon_);
+  v.words = words_.data();
+  v.quantised = quantised_.data();
+  v.overflowStart = overflowStart_.data();
+  v.overflowData = overflowData_.data();
+  return v;
+}
+
+// ---- ExpandedQuery ----
 
 ExpandedQuery::ExpandedQuery(const ExperienceWindow& window)
     : variables_(window.variables()), horizon_(window.horizon()) {
-  if (horizon_ > kMaxPackedHorizon || !window.hasMasks())
-    throw std::invalid_argument("windows above 32 samples are not bit-sliced");
+  checkPackable(window);
   const std::vector<double>& clogc = countLogTable(horizon_);
   delta_.assign(horizon_ + 1, 0.0);
   for (size_t c = 0; c < horizon_; ++c) delta_[c] = clogc[c + 1] - clogc[c];
@@ -114,24 +180,26 @@ ExpandedQuery::ExpandedQuery(const ExperienceWindow& window)
   sampleBin_.assign(variables_ * kMaxPackedHorizon, 0);
   quantised_.resize(variables_);
   const double scale = quantisationScale(horizon_);
+  bool wide = false;
   for (size_t k = 0; k < variables_; ++k) {
     const size_t nb = window.maskCount(k);
     binCount_[k] = static_cast<uint8_t>(nb);
+    wide = wide || nb * kSlots > 2 * horizon_;
     maskStart_[k] = static_cast<uint32_t>(masks_.size());
     const uint64_t* m = window.masksBegin(k);
     for (size_t t = 0; t < nb; ++t) {
-      masks_.push_back(static_cast<uint32_t>(m[t]));
+      masks_.push_back(m[t]);
       for (uint64_t bits = m[t]; bits; bits &= bits - 1)
         sampleBin_[k * kMaxPackedHorizon + static_cast<size_t>(__builtin_ctzll(bits))] = static_cast<uint8_t>(t);
     }
     marginal_[k] = window.marginalTerm(k);
-    quantised_[k] = static_cast<uint16_t>(std::lround(marginal_[k] * scale));
+    quantised_[k] = quantise(marginal_[k], scale);
   }
   maskStart_[variables_] = static_cast<uint32_t>(masks_.size());
   view_.variables = static_cast<uint32_t>(variables_);
   view_.horizon = static_cast<uint32_t>(horizon_);
-  view_.fullMask = horizon_ == 32 ? 0xFFFFFFFFu : ((uint32_t{1} << horizon_) - 1u);
-  view_.maskWordsOffset = static_cast<uint32_t>(record::maskWordsOffset(variables_));
+  view_.fullMask = (uint64_t{1} << horizon_) - 1u;
+  view_.wide = wide;
   view_.horizonAsDouble = static_cast<double>(horizon_);
   view_.variablesAsDouble = static_cast<double>(variables_);
   view_.logHorizon = std::log2(static_cast<double>(horizon_));
@@ -142,47 +210,51 @@ ExpandedQuery::ExpandedQuery(const ExperienceWindow& window)
   view_.masks = masks_.data();
   view_.marginal = marginal_.data();
   view_.sampleBin = sampleBin_.data();
+  view_.quantised = quantised_.data();
 }
 
-void distances(Path path, const ExpandedQuery& query, const uint32_t* const* records, size_t count, double* out,
-               double* scratch) {
+// ---- kernels ----
+
+void blockDistances(Path path, const ExpandedQuery& query, const WindowBlocks::View& stored, size_t block,
+                    double distances[kLanes], double* scratch) {
+  if (stored.variables != query.variables() || stored.horizon != query.horizon())
+    throw std::invalid_argument("experience windows differ in shape");
   switch (path) {
     case Path::Avx512:
-      detail::distancesAvx512(query.view(), records, count, out, scratch);
+      detail::blockDistancesAvx512(query.view(), stored, block, distances, scratch);
       return;
     case Path::Avx2:
-      detail::distancesAvx2(query.view(), records, count, out, scratch);
+      detail::blockDistancesAvx2(query.view(), stored, block, distances, scratch);
       return;
     case Path::Portable:
       break;
   }
-  detail::distancesPortable(query.view(), records, count, out, scratch);
+  detail::blockDistancesPortable(query.view(), stored, block, distances, scratch);
 }
 
-uint32_t quantisedMarginalGap(Path path, const ExpandedQuery& query, const uint32_t* rec) {
-  const uint16_t* stored = record::quantised(rec, query.variables());
-  switch (path) {
-    case Path::Avx512:
-      return detail::gapAvx512(query.quantisedMarginals(), stored, query.variables());
-    case Path::Avx2:
-      return detail::gapAvx2(query.quantisedMarginals(), stored, query.variables());
-    case Path::Portable:
-      break;
-  }
-  return detail::gapPortable(query.quantisedMarginals(), stored, query.variables());
+void blockMarginalGaps(const ExpandedQuery& query, const WindowBlocks::View& stored, size_t block,
+                       uint32_t gaps[kLanes]) {
+  const uint8_t* q = query.view().quantised;
+  const uint8_t* s = stored.quantised + block * stored.variables * kLanes;
+  uint32_t sums[kLanes] = {};
+  for (uint32_t k = 0; k < stored.variables; ++k)
+    for (size_t l = 0; l < kLanes; ++l) {
+      const int d = static_cast<int>(q[k]) - static_cast<int>(s[k * kLanes + l]);
+      sums[l] += static_cast<uint32_t>(d < 0 ? -d : d);
+    }
+  for (size_t l = 0; l < kLanes; ++l) gaps[l] = sums[l];
 }
 
 double distance(Path path, const ExperienceWindow& a, const ExperienceWindow& b) {
   if (a.variables() != b.variables() || a.horizon() != b.horizon())
     throw std::invalid_argument("experience windows differ in shape");
   const ExpandedQuery query(a);
-  std::vector<uint32_t> packed;
-  record::append(b, packed);
-  std::vector<double> scratch(16 * a.variables() + 16);
-  const uint32_t* rec = packed.data();
-  double d = 0.0;
-  distances(path, query, &rec, 1, &d, scratch.data());
-  return d;
+  WindowBlocks stored(b.variables(), b.horizon());
+  stored.append(b);
+  std::vector<double> scratch(2 * kLanes * a.variables() + 1);
+  double d[kLanes];
+  blockDistances(path, query, stored.view(), 0, d, scratch.data());
+  return d[0];
 }
 
 namespace detail {
@@ -190,33 +262,19 @@ namespace detail {
 namespace {
 /// Bit-arithmetic popcount (no POPCNT instruction assumed on baseline x86-64).
 struct PortablePopcount {
-  unsigned operator()(uint32_t x) const {
-    x = x - ((x >> 1) & 0x55555555u);
-    x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
-    x = (x + (x >> 4)) & 0x0F0F0F0Fu;
-    return (x * 0x01010101u) >> 24;
+  unsigned operator()(uint64_t x) const {
+    x = x - ((x >> 1) & 0x5555555555555555ull);
+    x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+    x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+    return static_cast<unsigned>((x * 0x0101010101010101ull) >> 56);
   }
-};
-
-/// One candidate at a time, in plain doubles.
-struct ScalarLane {
-  static constexpr size_t kCount = 1;
-  static double set1(double x) { return x; }
-  static double zero() { return 0.0; }
-  static double load(const double* p) { return *p; }
-  static double add(double a, double b) { return a + b; }
-  static double sub(double a, double b) { return a - b; }
-  static double div(double a, double b) { return a / b; }
-  static void store(double* p, double a) { *p = a; }
 };
 }  // namespace
 
-void distancesPortable(const ExpandedQuery::View& q, const uint32_t* const* records, size_t count, double* out,
-                       double* scratch) {
-  batchedDistances<ScalarLane>(q, records, count, out, scratch, PortablePopcount{});
+void blockDistancesPortable(const QueryView& q, const StoreView& s, size_t block, double* out, double* scratch) {
+  for (size_t l = 0; l < kLanes; ++l)
+    out[l] = windowDistance(q, s, block, l, scratch, scratch + q.variables, PortablePopcount{});
 }
-
-uint32_t gapPortable(const uint16_t* a, const uint16_t* b, size_t n) { return absoluteGap(a, b, n); }
 
 }  // namespace detail
 }  // namespace eiha::core::kernel

@@ -10,13 +10,12 @@
 namespace eiha::core::kernel {
 
 /// Instruction-set paths of the bit-sliced distance kernel. Every path returns the
-/// same doubles, bit for bit, as InformationDistance::distance (same operations in
-/// the same order); they differ only in how many candidates they reduce at once
-/// and in the popcount instruction.
+/// same doubles, bit for bit, as InformationDistance::distance (the same operations in
+/// the same order for every candidate); they differ in how they get there.
 enum class Path {
-  Portable,  ///< one candidate at a time, 64-bit popcount by bit arithmetic (any x86-64)
-  Avx2,      ///< four candidates per 256-bit reduction, POPCNT
-  Avx512,    ///< eight candidates per 512-bit reduction, AVX-512 VPOPCNTDQ for the bound
+  Portable,  ///< one candidate at a time, popcount by bit arithmetic (any x86-64)
+  Avx2,      ///< one candidate at a time with POPCNT, four reduced per 256-bit register
+  Avx512,    ///< eight candidates per 512-bit register throughout, VPOPCNTQ for the joint counts
 };
 
 /// Human-readable name: "portable", "avx2", "avx512-vpopcntdq".
@@ -28,38 +27,94 @@ std::vector<Path> availablePaths();
 /// The fastest available path, chosen once at start-up.
 Path selectedPath();
 
-/// Windows with at most this many samples are bit-sliced (one 32-bit mask per bin).
-constexpr size_t kMaxPackedHorizon = 32;
+/// Windows with at most this many samples are bit-sliced: three h-bit masks fit in 64 bits.
+constexpr size_t kMaxPackedHorizon = 21;
+/// Bins per variable held in the 64-bit word; a variable with more bins in a window
+/// keeps its masks in the window's overflow list instead.
+constexpr size_t kSlots = 4;
+/// Windows per block (the AVX-512 lanes).
+constexpr size_t kLanes = 8;
 
-/// The query side of a search, expanded once: per variable the position mask of
-/// every bin present (bin order), the cached marginal term S_X, the mask index of
-/// each sample (for the pair-counting branch) and the quantised marginal for the
-/// lower bound. Built from an ExperienceWindow with horizon <= kMaxPackedHorizon.
-class ExpandedQuery {
+/// The marginal terms S_k are stored as round(S_k * scale) in 8 bits; scale is the largest
+/// power of two (at most 64) with h log2 h * scale <= 255, so |S_k - q_k / scale| <= 1 / (2 scale).
+double quantisationScale(size_t horizon);
+
+/// Packed bit-plane storage of windows of one shape, structure of arrays in blocks of
+/// kLanes windows. Per window and variable:
+///   - one 64-bit word: the position masks (h bits each, bit j = sample j holds the bin)
+///     of the first present bins in bin order, at bits 0, h and 2h, unused ones zero; the
+///     mask of the last present bin is implied (the samples no stored mask covers). Bit 63
+///     set = more than kSlots bins: the masks are in the window's overflow list;
+///   - one byte: the quantised marginal term (see quantisationScale), for the lower bound.
+/// That is 9 bytes per variable (963 bytes at 107 variables) plus the rare overflow lists.
+/// A word for block b, variable k, lane l is at words()[(b * variables + k) * kLanes + l].
+class WindowBlocks {
  public:
-  explicit ExpandedQuery(const ExperienceWindow& window);
+  WindowBlocks(size_t variables, size_t horizon);
 
+  size_t size() const { return count_; }
+  size_t blocks() const { return (count_ + kLanes - 1) / kLanes; }
   size_t variables() const { return variables_; }
   size_t horizon() const { return horizon_; }
-  /// Quantised marginal terms, round(S_k * scale), one per variable.
-  const uint16_t* quantisedMarginals() const { return quantised_.data(); }
+  /// Appends `window` (same shape, horizon <= kMaxPackedHorizon) as window size().
+  void append(const ExperienceWindow& window);
+  /// Moves the last window to `index` and drops the last place.
+  void moveLastTo(size_t index);
+  /// Bytes held per stored window (words, quantised marginals, overflow lists).
+  double bytesPerWindow() const;
 
   /// Plain view handed to the instruction-set specific code.
   struct View {
     uint32_t variables = 0;
     uint32_t horizon = 0;
-    uint32_t fullMask = 0;       ///< the h low bits set
-    uint32_t maskWordsOffset = 0;  ///< where a record's masks start (32-bit words)
+    const uint64_t* words = nullptr;
+    const uint8_t* quantised = nullptr;
+    /// Per window: offset into overflowData, or UINT32_MAX when it has no overflow.
+    const uint32_t* overflowStart = nullptr;
+    /// Per overflowing window: for each variable in order, 1 count word then the masks.
+    const uint32_t* overflowData = nullptr;
+  };
+  View view() const;
+
+ private:
+  size_t variables_;
+  size_t horizon_;
+  size_t count_ = 0;
+  std::vector<uint64_t> words_;
+  std::vector<uint8_t> quantised_;
+  std::vector<std::vector<uint32_t>> overflow_;  // per window, empty when none
+  mutable std::vector<uint32_t> overflowStart_;
+  mutable std::vector<uint32_t> overflowData_;
+  mutable bool overflowDirty_ = false;
+};
+
+/// The query side of a search, expanded once: per variable the position mask of every
+/// bin present (bin order), the cached marginal term S_X, the mask index of each sample
+/// (for the pair-counting branch) and the quantised marginal for the lower bound.
+class ExpandedQuery {
+ public:
+  /// `window` must have horizon <= kMaxPackedHorizon.
+  explicit ExpandedQuery(const ExperienceWindow& window);
+
+  size_t variables() const { return variables_; }
+  size_t horizon() const { return horizon_; }
+
+  struct View {
+    uint32_t variables = 0;
+    uint32_t horizon = 0;
+    uint64_t fullMask = 0;        ///< the h low bits set
+    bool wide = false;            ///< some variable has na * kSlots > 2h bins (pair counting possible)
     double horizonAsDouble = 0.0;
     double variablesAsDouble = 0.0;
-    double logHorizon = 0.0;     ///< log2(h)
+    double logHorizon = 0.0;      ///< log2(h)
     const double* clogc = nullptr;  ///< c log2 c, c = 0..h
     const double* delta = nullptr;  ///< (c+1) log2(c+1) - c log2 c
-    const uint8_t* binCount = nullptr;   ///< bins present per variable
+    const uint8_t* binCount = nullptr;    ///< bins present per variable (na)
     const uint32_t* maskStart = nullptr;  ///< variables + 1 offsets into masks
-    const uint32_t* masks = nullptr;
+    const uint64_t* masks = nullptr;
     const double* marginal = nullptr;     ///< S_X per variable
-    const uint8_t* sampleBin = nullptr;   ///< [k * 32 + j]: index of the mask holding sample j
+    const uint8_t* sampleBin = nullptr;   ///< [k * kMaxPackedHorizon + j]: index of the mask holding sample j
+    const uint8_t* quantised = nullptr;   ///< quantised S_X per variable
   };
   const View& view() const { return view_; }
 
@@ -69,43 +124,22 @@ class ExpandedQuery {
   std::vector<double> delta_;
   std::vector<uint8_t> binCount_;
   std::vector<uint32_t> maskStart_;
-  std::vector<uint32_t> masks_;
+  std::vector<uint64_t> masks_;
   std::vector<double> marginal_;
   std::vector<uint8_t> sampleBin_;
-  std::vector<uint16_t> quantised_;
+  std::vector<uint8_t> quantised_;
   View view_;
 };
 
-/// Packed bit-plane record of one stored window, in 32-bit words:
-///   [bin counts, 1 byte per variable][quantised S_k, 2 bytes per variable][masks]
-/// where the masks are those of every present bin but the last (bin order), the last
-/// being the complement of the others within the h sample bits. A variable constant
-/// over the window therefore stores no mask at all.
-namespace record {
-size_t countWords(size_t variables);
-size_t quantisedWordsOffset(size_t variables);
-size_t maskWordsOffset(size_t variables);
-/// Appends the record of `window` (horizon <= kMaxPackedHorizon) to `out`.
-void append(const ExperienceWindow& window, std::vector<uint32_t>& out);
-/// Words the record of `window` takes.
-size_t words(const ExperienceWindow& window);
-inline const uint16_t* quantised(const uint32_t* rec, size_t variables) {
-  return reinterpret_cast<const uint16_t*>(rec + quantisedWordsOffset(variables));
-}
-}  // namespace record
+/// Distances of the query to the kLanes windows of block `block` (lanes past size()
+/// give unspecified values). `scratch` holds 2 * kLanes * variables doubles.
+void blockDistances(Path path, const ExpandedQuery& query, const WindowBlocks::View& stored, size_t block,
+                    double distances[kLanes], double* scratch);
+/// Per lane of the block: sum over variables of |q_X,k - q_Y,k| (quantised marginals).
+void blockMarginalGaps(const ExpandedQuery& query, const WindowBlocks::View& stored, size_t block,
+                       uint32_t gaps[kLanes]);
 
-/// The marginal terms S_k are stored as round(S_k * scale) in 16 bits; scale is the
-/// largest power of two with h log2 h * scale < 65536, so |S_k - q_k / scale| <= 1 / (2 scale).
-double quantisationScale(size_t horizon);
-
-/// Distances of the query to `count` records, written to `distances`. `scratch` holds
-/// 16 * variables doubles.
-void distances(Path path, const ExpandedQuery& query, const uint32_t* const* records, size_t count, double* distances,
-               double* scratch);
-/// Sum over variables of |q_X,k - q_Y,k| (quantised marginals of the query and a record).
-uint32_t quantisedMarginalGap(Path path, const ExpandedQuery& query, const uint32_t* rec);
-
-/// Convenience: the distance between two windows through `path` (expands `a`).
+/// Convenience: the distance between two windows through `path` (expands `a`, packs `b`).
 double distance(Path path, const ExperienceWindow& a, const ExperienceWindow& b);
 
 }  // namespace eiha::core::kernel

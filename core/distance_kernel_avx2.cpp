@@ -7,25 +7,26 @@
 
 namespace eiha::core::kernel::detail {
 
-namespace {
-/// Four candidates per 256-bit register.
-struct Lanes256 {
-  static constexpr size_t kCount = 4;
-  static __m256d set1(double x) { return _mm256_set1_pd(x); }
-  static __m256d zero() { return _mm256_setzero_pd(); }
-  static __m256d load(const double* p) { return _mm256_loadu_pd(p); }
-  static __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
-  static __m256d sub(__m256d a, __m256d b) { return _mm256_sub_pd(a, b); }
-  static __m256d div(__m256d a, __m256d b) { return _mm256_div_pd(a, b); }
-  static void store(double* p, __m256d a) { _mm256_store_pd(p, a); }
-};
-}  // namespace
-
-void distancesAvx2(const ExpandedQuery::View& q, const uint32_t* const* records, size_t count, double* out,
-                   double* scratch) {
-  batchedDistances<Lanes256>(q, records, count, out, scratch, HardwarePopcount{});
+// Per window the scalar terms with POPCNT; four windows' terms laid out [variable][lane]
+// are summed in one 256-bit register, lane by lane in variable order, so each lane performs
+// exactly the scalar sequence of subtractions, divisions and additions.
+void blockDistancesAvx2(const QueryView& q, const StoreView& s, size_t block, double* out, double* scratch) {
+  constexpr size_t kGroup = 4;
+  if (q.variables == 0) {
+    for (size_t l = 0; l < kLanes; ++l) out[l] = 0.0;
+    return;
+  }
+  double* P = scratch;
+  double* Q = scratch + kGroup * q.variables;
+  const __m256d h = _mm256_set1_pd(q.horizonAsDouble);
+  for (size_t first = 0; first < kLanes; first += kGroup) {
+    for (size_t l = 0; l < kGroup; ++l) windowTerms(q, s, block, first + l, kGroup, P + l, Q + l, HardwarePopcount{});
+    __m256d sum = _mm256_setzero_pd();
+    for (uint32_t k = 0; k < q.variables; ++k)
+      sum = _mm256_add_pd(sum, _mm256_sub_pd(_mm256_loadu_pd(P + k * kGroup),
+                                             _mm256_div_pd(_mm256_loadu_pd(Q + k * kGroup), h)));
+    _mm256_storeu_pd(out + first, _mm256_div_pd(sum, _mm256_set1_pd(q.variablesAsDouble)));
+  }
 }
-
-uint32_t gapAvx2(const uint16_t* a, const uint16_t* b, size_t n) { return absoluteGap(a, b, n); }
 
 }  // namespace eiha::core::kernel::detail

@@ -62,15 +62,11 @@ void sortAndCut(std::vector<SearchHit>& hits, size_t k) {
   }
 }
 
-/// Candidates handed to the kernel at once (a multiple of every path's lane count).
-constexpr size_t kBatch = 16;
-
 }  // namespace
 
 struct LinearScanSearch::RangeResult {
   std::vector<SearchHit> hits;
-  uint64_t candidates = 0;
-  uint64_t pruned = 0;
+  uint64_t candidates = 0, pruned = 0, blocks = 0, blocksSkipped = 0;
 };
 
 LinearScanSearch::LinearScanSearch(LinearScanOptions options) : options_(options) {
@@ -82,25 +78,18 @@ LinearScanSearch::LinearScanSearch(LinearScanOptions options) : options_(options
 
 void LinearScanSearch::insert(const Experience* experience) {
   const ExperienceWindow& w = experience->window;
-  if (slots_.empty() && arena_.empty()) {
+  if (slots_.empty()) {
     variables_ = w.variables();
     horizon_ = w.horizon();
+    blocks_.reset();
+    if (horizon_ >= 1 && horizon_ <= kernel::kMaxPackedHorizon && w.hasMasks())
+      blocks_ = std::make_unique<kernel::WindowBlocks>(variables_, horizon_);
   }
   if (w.variables() != variables_ || w.horizon() != horizon_)
     throw std::invalid_argument("experience windows differ in shape");
-  if (packed_ && (horizon_ > kernel::kMaxPackedHorizon || !w.hasMasks())) {
-    packed_ = false;
-    arena_.clear();
-    liveWords_ = 0;
-  }
-  Slot slot{experience, experience->id, arena_.size(), 0};
-  if (packed_) {
-    kernel::record::append(w, arena_);
-    slot.words = arena_.size() - slot.offset;
-    liveWords_ += slot.words;
-  }
-  slotOf_[slot.id] = slots_.size();
-  slots_.push_back(slot);
+  if (blocks_) blocks_->append(w);
+  slotOf_[experience->id] = slots_.size();
+  slots_.push_back(experience);
 }
 
 void LinearScanSearch::remove(ExperienceId id) {
@@ -108,68 +97,54 @@ void LinearScanSearch::remove(ExperienceId id) {
   if (it == slotOf_.end()) return;
   const size_t index = it->second;
   slotOf_.erase(it);
-  liveWords_ -= slots_[index].words;
+  if (blocks_) blocks_->moveLastTo(index);
   if (index + 1 != slots_.size()) {
     slots_[index] = slots_.back();
-    slotOf_[slots_[index].id] = index;
+    slotOf_[slots_[index]->id] = index;
   }
   slots_.pop_back();
-  if (arena_.size() > 1024 && liveWords_ * 2 < arena_.size()) compact();
 }
 
-void LinearScanSearch::compact() {
-  std::vector<uint32_t> packed;
-  packed.reserve(liveWords_);
-  for (Slot& slot : slots_) {
-    const size_t offset = packed.size();
-    packed.insert(packed.end(), arena_.begin() + static_cast<std::ptrdiff_t>(slot.offset),
-                  arena_.begin() + static_cast<std::ptrdiff_t>(slot.offset + slot.words));
-    slot.offset = offset;
-  }
-  arena_.swap(packed);
-}
+double LinearScanSearch::packedBytesPerExperience() const { return blocks_ ? blocks_->bytesPerWindow() : 0.0; }
 
-double LinearScanSearch::packedBytesPerExperience() const {
-  return slots_.empty() ? 0.0 : 4.0 * static_cast<double>(liveWords_) / static_cast<double>(slots_.size());
-}
-
-LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery& query, ExperienceId queryId,
-                                                     size_t begin, size_t end, size_t k, double maxDistance,
+LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery& query,
+                                                     const kernel::WindowBlocks::View& stored, ExperienceId queryId,
+                                                     size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
                                                      const std::function<bool(const Experience&)>& accept) const {
+  constexpr size_t kLanes = kernel::kLanes;
   RangeResult result;
   BestHits best(k, maxDistance);
-  const kernel::Path path = options_.path;
   // The lower bound in units of the quantised gap (see the class comment).
   const double n = static_cast<double>(variables_);
   const double gapPerBit = kernel::quantisationScale(horizon_) * n * static_cast<double>(horizon_);
-  std::vector<double> scratch(16 * variables_ + 16);
-  const uint32_t* records[kBatch];
-  const Experience* batch[kBatch];
-  double distances[kBatch];
-  size_t queued = 0;
-  auto flush = [&] {
-    kernel::distances(path, query, records, queued, distances, scratch.data());
-    for (size_t i = 0; i < queued; ++i) best.offer({batch[i], distances[i]});
-    queued = 0;
-  };
-  for (size_t s = begin; s < end; ++s) {
-    const Slot& slot = slots_[s];
-    if (slot.id == queryId) continue;
-    ++result.candidates;
-    const uint32_t* rec = arena_.data() + slot.offset;
-    if (options_.lowerBound) {
-      const double gap = static_cast<double>(kernel::quantisedMarginalGap(path, query, rec));
-      if (gap - n > (best.threshold() + 1e-9) * gapPerBit) {
+  std::vector<double> scratch(2 * kLanes * variables_ + 1);
+  uint32_t gaps[kLanes];
+  double distances[kLanes];
+  for (size_t b = firstBlock; b < endBlock; ++b) {
+    ++result.blocks;
+    const size_t lanes = std::min(kLanes, slots_.size() - b * kLanes);
+    if (options_.lowerBound) kernel::blockMarginalGaps(query, stored, b, gaps);
+    const double limit = (best.threshold() + 1e-9) * gapPerBit;
+    unsigned live = 0;  // bit l: lane l is a candidate still in the running
+    for (size_t l = 0; l < lanes; ++l) {
+      const Experience* e = slots_[b * kLanes + l];
+      if (e->id == queryId) continue;
+      ++result.candidates;
+      if (options_.lowerBound && static_cast<double>(gaps[l]) - n > limit) {
         ++result.pruned;
         continue;
       }
+      if (accept && !accept(*e)) continue;
+      live |= 1u << l;
     }
-    if (accept && !accept(*slot.experience)) continue;
-    records[queued] = rec;
-    batch[queued++] = slot.experience;
-    if (queued == kBatch) flush();
+    if (!live) {
+      ++result.blocksSkipped;
+      continue;
+    }
+    kernel::blockDistances(options_.path, query, stored, b, distances, scratch.data());
+    for (size_t l = 0; l < lanes; ++l)
+      if (live & (1u << l)) best.offer({slots_[b * kLanes + l], distances[l]});
   }
-  if (queued) flush();
   result.hits = std::move(best.hits());
   return result;
 }
@@ -177,8 +152,7 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
 std::vector<SearchHit> LinearScanSearch::nearestUnpacked(const Experience& query, size_t k, double maxDistance,
                                                          const std::function<bool(const Experience&)>& accept) const {
   std::vector<SearchHit> hits;
-  for (const Slot& slot : slots_) {
-    const Experience* e = slot.experience;
+  for (const Experience* e : slots_) {
     if (e->id == query.id || (accept && !accept(*e))) continue;
     const double d = InformationDistance::distance(query.window, e->window);
     if (d < maxDistance) hits.push_back({e, d});
@@ -193,19 +167,22 @@ std::vector<SearchHit> LinearScanSearch::nearest(const Experience& query, size_t
   if (slots_.empty() || k == 0) return {};
   if (query.window.variables() != variables_ || query.window.horizon() != horizon_)
     throw std::invalid_argument("experience windows differ in shape");
-  if (!packed_) return nearestUnpacked(query, k, maxDistance, accept);
+  if (!blocks_) return nearestUnpacked(query, k, maxDistance, accept);
 
   const kernel::ExpandedQuery expanded(query.window);
+  const kernel::WindowBlocks::View stored = blocks_->view();
+  const size_t blocks = blocks_->blocks();
   const size_t threads = std::min<size_t>(static_cast<size_t>(options_.threads),
                                           std::max<size_t>(1, slots_.size() / LinearScanOptions::kMinPerThread));
   std::vector<RangeResult> parts(threads);
   std::vector<std::thread> helpers;
-  const size_t per = (slots_.size() + threads - 1) / threads;
+  const size_t per = (blocks + threads - 1) / threads;
   for (size_t t = 1; t < threads; ++t) {
-    const size_t begin = std::min(slots_.size(), t * per), end = std::min(slots_.size(), (t + 1) * per);
-    helpers.emplace_back([&, t, begin, end] { parts[t] = scan(expanded, query.id, begin, end, k, maxDistance, accept); });
+    const size_t begin = std::min(blocks, t * per), end = std::min(blocks, (t + 1) * per);
+    helpers.emplace_back(
+        [&, t, begin, end] { parts[t] = scan(expanded, stored, query.id, begin, end, k, maxDistance, accept); });
   }
-  parts[0] = scan(expanded, query.id, 0, std::min(slots_.size(), per), k, maxDistance, accept);
+  parts[0] = scan(expanded, stored, query.id, 0, std::min(blocks, per), k, maxDistance, accept);
   for (std::thread& helper : helpers) helper.join();
 
   std::vector<SearchHit> hits;
@@ -213,6 +190,8 @@ std::vector<SearchHit> LinearScanSearch::nearest(const Experience& query, size_t
     hits.insert(hits.end(), part.hits.begin(), part.hits.end());
     statistics_.candidates += part.candidates;
     statistics_.pruned += part.pruned;
+    statistics_.blocks += part.blocks;
+    statistics_.blocksSkipped += part.blocksSkipped;
   }
   sortAndCut(hits, k);
   return hits;

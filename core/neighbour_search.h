@@ -46,14 +46,17 @@ struct LinearScanOptions {
 struct SearchStatistics {
   uint64_t queries = 0;
   uint64_t candidates = 0;  ///< stored experiences compared with a query (the query itself excluded)
-  uint64_t pruned = 0;      ///< of those, skipped by the lower bound without computing the distance
+  uint64_t pruned = 0;      ///< of those, ruled out by the lower bound
+  uint64_t blocks = 0;         ///< blocks of kernel::kLanes stored windows looked at
+  uint64_t blocksSkipped = 0;  ///< of those, skipped without computing distances (no lane left)
   double prunedFraction() const { return candidates ? static_cast<double>(pruned) / static_cast<double>(candidates) : 0.0; }
 };
 
 /// Exact search comparing the query with every stored experience, over packed
-/// bit-plane copies of the windows (kernel::record; about 0.8 KB per experience at
-/// 107 variables and h = 20) with the bit-sliced kernel, whose distances are those of
-/// InformationDistance bit for bit.
+/// bit-plane copies of the windows (kernel::WindowBlocks: 9 bytes per variable, 963 bytes
+/// at 107 variables and h = 20) with the bit-sliced kernel, whose distances are those of
+/// InformationDistance bit for bit. Blocks of kernel::kLanes windows are computed together;
+/// a block none of whose windows survives the bound and the filter is skipped.
 ///
 /// Lower bound. For one variable, with the plug-in entropies of the h samples,
 ///   d_k = H(X|Y) + H(Y|X) = 2 H(X,Y) - H(X) - H(Y) >= 2 max(H(X), H(Y)) - H(X) - H(Y) = |H(X) - H(Y)|
@@ -62,7 +65,7 @@ struct SearchStatistics {
 /// also in the branches where one side is constant (there d_k = H(other) exactly). With
 /// H(X_k) = log2 h - S_k / h the bound on the distance, the mean of d_k, is
 ///   D >= (1 / (N h)) sum_k |S_X,k - S_Y,k|.
-/// The S_k are stored as q_k = round(S_k * scale), |S_k - q_k / scale| <= 1 / (2 scale),
+/// The S_k are stored as 8-bit q_k = round(S_k * scale), |S_k - q_k / scale| <= 1 / (2 scale),
 /// so |S_X,k - S_Y,k| >= (|q_X,k - q_Y,k| - 1) / scale and
 ///   D >= (sum_k |q_X,k - q_Y,k| - N) / (scale N h).
 /// A candidate is skipped when this exceeds the current k-th best distance (or the
@@ -87,27 +90,19 @@ class LinearScanSearch final : public NeighbourSearch {
   double packedBytesPerExperience() const;
 
  private:
-  struct Slot {
-    const Experience* experience;
-    ExperienceId id;
-    size_t offset;  ///< into arena_ (32-bit words)
-    size_t words;
-  };
   struct RangeResult;
-  RangeResult scan(const kernel::ExpandedQuery& query, ExperienceId queryId, size_t begin, size_t end, size_t k,
-                   double maxDistance, const std::function<bool(const Experience&)>& accept) const;
+  RangeResult scan(const kernel::ExpandedQuery& query, const kernel::WindowBlocks::View& stored, ExperienceId queryId,
+                   size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
+                   const std::function<bool(const Experience&)>& accept) const;
   std::vector<SearchHit> nearestUnpacked(const Experience& query, size_t k, double maxDistance,
                                          const std::function<bool(const Experience&)>& accept) const;
-  void compact();
 
   LinearScanOptions options_;
-  bool packed_ = true;  ///< false once a window above kMaxPackedHorizon samples is stored
   size_t variables_ = 0;
   size_t horizon_ = 0;
-  std::vector<Slot> slots_;
+  std::vector<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
   std::unordered_map<ExperienceId, size_t> slotOf_;
-  std::vector<uint32_t> arena_;
-  size_t liveWords_ = 0;
+  std::unique_ptr<kernel::WindowBlocks> blocks_;  ///< null when the windows are too long to pack
   mutable SearchStatistics statistics_;
 };
 

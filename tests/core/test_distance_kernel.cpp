@@ -52,11 +52,13 @@ TEST_P(EveryPath, HandWorkedFourSampleCase) {
 }
 
 // Bit for bit the engine's kernel (whose results the recorded trials hold), and within
-// rounding of the plain probability/log2 reference, over shapes from 1 to 32 samples.
+// rounding of the plain probability/log2 reference, over shapes from 1 to 21 samples; with
+// 16 bins variables exceed the four mask slots (overflow lists) and queries exceed 2h bin
+// pairs (pair counting).
 TEST_P(EveryPath, IdenticalToTheEngineKernelAndTheReferenceOnRandomWindows) {
   std::mt19937 rng(29);
   size_t compared = 0;
-  for (size_t h : {1u, 2u, 3u, 7u, 20u, 31u, 32u}) {
+  for (size_t h : {1u, 2u, 3u, 7u, 20u, 21u}) {
     for (int bins : {2, 8, 16}) {
       for (int t = 0; t < 40; ++t) {
         const Series a = randomSeries(rng, 107, h, bins), b = randomSeries(rng, 107, h, bins);
@@ -69,27 +71,38 @@ TEST_P(EveryPath, IdenticalToTheEngineKernelAndTheReferenceOnRandomWindows) {
       }
     }
   }
-  EXPECT_EQ(compared, 7u * 3u * 40u);
+  EXPECT_EQ(compared, 6u * 3u * 40u);
 }
 
-// A batch of candidates (not a multiple of the lane count) gives each the distance it has alone.
-TEST_P(EveryPath, BatchesGiveEachCandidateItsOwnDistance) {
+// Blocks of eight windows (the last one partly filled) give each window the distance it has
+// alone, also after windows are moved by removal.
+TEST_P(EveryPath, BlocksGiveEachWindowItsOwnDistance) {
   std::mt19937 rng(31);
   const ExperienceWindow query = windowOf(randomSeries(rng, 60, 20, 8));
   std::vector<ExperienceWindow> stored;
-  std::vector<uint32_t> arena;
-  std::vector<size_t> offsets;
+  kernel::WindowBlocks blocks(60, 20);
   for (int i = 0; i < 19; ++i) {
-    stored.push_back(windowOf(randomSeries(rng, 60, 20, 8)));
-    offsets.push_back(arena.size());
-    kernel::record::append(stored.back(), arena);
+    stored.push_back(windowOf(randomSeries(rng, 60, 20, i % 3 == 0 ? 16 : 8)));
+    blocks.append(stored.back());
   }
-  std::vector<const uint32_t*> records;
-  for (size_t o : offsets) records.push_back(arena.data() + o);
   const kernel::ExpandedQuery expanded(query);
-  std::vector<double> scratch(16 * 60), out(records.size(), -1.0);
-  kernel::distances(GetParam(), expanded, records.data(), records.size(), out.data(), scratch.data());
-  for (size_t i = 0; i < stored.size(); ++i) EXPECT_EQ(out[i], InformationDistance::distance(query, stored[i]));
+  std::vector<double> scratch(2 * kernel::kLanes * 60);
+  auto check = [&] {
+    ASSERT_EQ(blocks.size(), stored.size());
+    for (size_t b = 0; b < blocks.blocks(); ++b) {
+      double out[kernel::kLanes];
+      kernel::blockDistances(GetParam(), expanded, blocks.view(), b, out, scratch.data());
+      for (size_t l = 0; l < kernel::kLanes && b * kernel::kLanes + l < stored.size(); ++l)
+        EXPECT_EQ(out[l], InformationDistance::distance(query, stored[b * kernel::kLanes + l]));
+    }
+  };
+  check();
+  for (size_t index : {3u, 0u, 16u}) {  // the last window moves into the hole
+    blocks.moveLastTo(index);
+    stored[index] = stored.back();
+    stored.pop_back();
+    check();
+  }
 }
 
 // The stored quantised marginals bound the distance from below (see neighbour_search.h):
@@ -97,17 +110,18 @@ TEST_P(EveryPath, BatchesGiveEachCandidateItsOwnDistance) {
 TEST_P(EveryPath, QuantisedMarginalGapIsALowerBound) {
   std::mt19937 rng(37);
   const double scale = kernel::quantisationScale(20);
-  EXPECT_EQ(scale, 512.0);  // 20 log2 20 = 86.44; 86.44 * 512 = 44 257 < 65 535 <= 86.44 * 1024
+  EXPECT_EQ(scale, 2.0);  // 20 log2 20 = 86.44; 86.44 * 2 = 172.9 <= 255 < 86.44 * 4
   for (int t = 0; t < 300; ++t) {
     const ExperienceWindow a = windowOf(randomSeries(rng, 107, 20, 8)), b = windowOf(randomSeries(rng, 107, 20, 8));
     const kernel::ExpandedQuery q(a);
-    std::vector<uint32_t> packed;
-    kernel::record::append(b, packed);
-    const uint32_t gap = kernel::quantisedMarginalGap(GetParam(), q, packed.data());
+    kernel::WindowBlocks blocks(107, 20);
+    blocks.append(b);
+    uint32_t gaps[kernel::kLanes];
+    kernel::blockMarginalGaps(q, blocks.view(), 0, gaps);
     double exactGap = 0.0;
     for (size_t k = 0; k < 107; ++k) exactGap += std::fabs(a.marginalTerm(k) - b.marginalTerm(k));
-    EXPECT_NEAR(gap / scale, exactGap, 107.0 / scale);
-    EXPECT_LE((gap - 107.0) / scale / (107.0 * 20.0), InformationDistance::distance(a, b));
+    EXPECT_NEAR(gaps[0] / scale, exactGap, 107.0 / scale);
+    EXPECT_LE((gaps[0] - 107.0) / scale / (107.0 * 20.0), kernel::distance(GetParam(), a, b));
   }
 }
 
@@ -128,12 +142,20 @@ TEST(KernelDispatch, SelectsTheFastestAvailablePath) {
   EXPECT_TRUE(kernel::unsupportedReason(kernel::Path::Portable).empty());
 }
 
-// 107 variables, h = 20: 27 words of bin counts, 54 of quantised marginals, then one
-// 32-bit mask per present bin but the last.
-TEST(PackedRecord, StoresOneMaskPerBinButTheLast) {
-  Series s(107, std::vector<uint8_t>(20, 3));  // all constant: no masks
-  EXPECT_EQ(kernel::record::words(windowOf(s)), 27u + 54u);
-  for (size_t j = 0; j < 20; ++j) s[0][j] = static_cast<uint8_t>(j % 4);  // 4 bins -> 3 masks
-  s[1][5] = 0;                                                             // 2 bins -> 1 mask
-  EXPECT_EQ(kernel::record::words(windowOf(s)), 27u + 54u + 4u);
+// 107 variables, h = 20: one 64-bit word and one byte per variable (963 bytes) and the
+// (empty) overflow list of the window; a variable with more than four bins adds its count
+// and its masks to that list.
+TEST(WindowBlocks, NineBytesPerVariablePlusRareOverflow) {
+  Series s(107, std::vector<uint8_t>(20, 3));
+  kernel::WindowBlocks blocks(107, 20);
+  blocks.append(windowOf(s));
+  const double list = sizeof(std::vector<uint32_t>);
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 963.0 + list);
+  for (size_t j = 0; j < 20; ++j) s[0][j] = static_cast<uint8_t>(j % 4);  // 4 bins: still in the word
+  blocks.append(windowOf(s));
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 963.0 + list);
+  for (size_t j = 0; j < 20; ++j) s[1][j] = static_cast<uint8_t>(j % 5);  // 5 bins: overflow
+  blocks.append(windowOf(s));
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 963.0 + list + (1 + 5) * 4 / 3.0);
+  EXPECT_THROW(kernel::WindowBlocks(107, 22), std::invalid_argument);
 }

@@ -154,8 +154,12 @@ TEST_P(PackedScan, ReturnsTheFullSortsHits) {
       }
     EXPECT_EQ(search.size(), pool.size() - removed.size());
   }
-  if (GetParam().lowerBound) EXPECT_GT(search.statistics().pruned, 0u);
-  else EXPECT_EQ(search.statistics().pruned, 0u);
+  if (GetParam().lowerBound) {
+    EXPECT_GT(search.statistics().pruned, 0u);
+    EXPECT_GT(search.statistics().blocksSkipped, 0u);
+  } else {
+    EXPECT_EQ(search.statistics().pruned, 0u);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Search, PackedScan,
@@ -173,9 +177,9 @@ INSTANTIATE_TEST_SUITE_P(Search, PackedScan,
                                   (info.param.lowerBound ? "_bound" : "_nobound");
                          });
 
-// 107 variables, h = 20: the packed record is 27 + 54 words of counts and quantised
-// marginals plus one 4-byte mask per present bin but the last; here every variable has
-// exactly 2 bins (0/1 alternating), so 81 + 107 words = 752 bytes.
+// 107 variables, h = 20: the packed storage is one 64-bit word of masks and one byte of
+// quantised marginal per variable, 107 * 9 = 963 bytes, with 2 bins per variable as here,
+// and the window's empty overflow list.
 TEST(LinearScanSearch, PackedStorageIsCountedPerExperience) {
   std::vector<uint8_t> bins(107 * 20);
   for (size_t i = 0; i < bins.size(); ++i) bins[i] = static_cast<uint8_t>(i % 2);
@@ -184,7 +188,7 @@ TEST(LinearScanSearch, PackedStorageIsCountedPerExperience) {
   e.window = ExperienceWindow(107, 20, bins);
   LinearScanSearch search;
   search.insert(&e);
-  EXPECT_DOUBLE_EQ(search.packedBytesPerExperience(), 752.0);
+  EXPECT_DOUBLE_EQ(search.packedBytesPerExperience(), 963.0 + sizeof(std::vector<uint32_t>));
 }
 
 // Windows above 32 samples are compared unpacked, with the same results.
