@@ -11,7 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <random>
 
 #include "core/distance_kernel.h"
@@ -119,7 +119,8 @@ BENCHMARK(BM_DistanceKernel)
     ->Arg(static_cast<int>(kernel::Path::Avx512));
 
 /// N stored experiences (packed; their unpacked windows dropped after insertion, as the
-/// search no longer needs them) and 64 queries, shared by the query benchmarks.
+/// search no longer needs them) and 64 queries. Beyond 4 096 the windows repeat (setting
+/// up a million distinct ones takes minutes); the scan's work does not depend on that.
 struct StoredSpace {
   std::vector<std::unique_ptr<Experience>> stored;
   std::vector<std::unique_ptr<Experience>> queries;
@@ -131,7 +132,7 @@ struct StoredSpace {
     for (size_t i = 0; i < n; ++i) {
       auto e = std::make_unique<Experience>();
       e->id = static_cast<ExperienceId>(i + 1);
-      e->window = i < distinct.size() ? distinct[i] : toWindow(realisticSeries(rng));
+      e->window = distinct[i % distinct.size()];  // 4 096 distinct windows, repeated beyond
       search.insert(e.get());
       e->window = ExperienceWindow();
       stored.push_back(std::move(e));
@@ -145,6 +146,16 @@ struct StoredSpace {
   }
 };
 
+/// CPU time of the whole process so far, ms (all threads).
+double processCpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+// Per-query percentiles are of CPU time (the machine is shared, so wall time mostly
+// measures the other builds); with two threads, of the CPU time of both divided by two,
+// which is the query's latency when the two threads run side by side.
 void BM_NeighbourQuery(benchmark::State& state) {
   const size_t n = static_cast<size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
@@ -152,9 +163,9 @@ void BM_NeighbourQuery(benchmark::State& state) {
   std::vector<double> ms;
   size_t q = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = processCpu_ms();
     benchmark::DoNotOptimize(space.search.nearest(*space.queries[q++ % 64], 6, 3.0, nullptr));
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back((processCpu_ms() - t0) / (n >= 2 * LinearScanOptions::kMinPerThread ? threads : 1));
   }
   std::sort(ms.begin(), ms.end());
   auto at = [&](double f) { return ms[std::min(ms.size() - 1, static_cast<size_t>(f * static_cast<double>(ms.size())))]; };

@@ -1,5 +1,6 @@
 #include "widgets/experience_map_view.h"
 
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QToolTip>
@@ -140,7 +141,8 @@ void ExperienceMapView::rebuildCache() {
   gridColumns_ = std::max(1, width() / kGridCell + 1);
   gridRows_ = std::max(1, height() / kGridCell + 1);
   grid_.assign(static_cast<size_t>(gridColumns_ * gridRows_), {});
-  for (size_t i = 0; i < points_.size(); ++i) {
+  const size_t stride = sampleStride();
+  for (size_t i = 0; i < points_.size(); i += stride) {
     const MapPoint& p = points_[i];
     const QPointF at = widgetPosition(p);
     int colourStep;
@@ -282,8 +284,13 @@ void ExperienceMapView::paintLegend(QPainter& painter) const {
     }
   }
   painter.setPen(palette().color(QPalette::PlaceholderText));
-  painter.drawText(QRectF(8, height() - line - 4, width() - 16, line), Qt::AlignLeft,
-                   tr("%n experience(s)", "", static_cast<int>(points_.size())));
+  const QString count = sampleStride() == 1
+                            ? tr("%n experience(s)", "", static_cast<int>(points_.size()))
+                            : tr("showing %1 of %2 experiences (one in %3)")
+                                  .arg(QLocale().toString(static_cast<qulonglong>(drawnPointCount())))
+                                  .arg(QLocale().toString(static_cast<qulonglong>(points_.size())))
+                                  .arg(sampleStride());
+  painter.drawText(QRectF(8, height() - line - 4, width() - 16, line), Qt::AlignLeft, count);
 }
 
 std::optional<int64_t> ExperienceMapView::pointAt(QPointF position, double radius_px) const {
@@ -301,7 +308,7 @@ std::optional<int64_t> ExperienceMapView::pointAt(QPointF position, double radiu
     }
   };
   if (!cacheValid_ || grid_.empty()) {
-    for (size_t i = 0; i < points_.size(); ++i) consider(i);
+    for (size_t i = 0; i < points_.size(); i += sampleStride()) consider(i);
     return best;
   }
   const int reach = static_cast<int>(std::ceil(radius_px / kGridCell));

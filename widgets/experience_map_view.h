@@ -36,6 +36,12 @@ struct MapPoint {
 /// highlights. The data-to-screen mapping only grows (and shrinks when the
 /// data occupy a small part of it), so points do not jump when the set
 /// changes. Hover uses a screen-space grid hash. GUI thread only.
+///
+/// Point budget: with more than kPointBudget experiences the map draws an even
+/// sample of them (every s-th point in the order given, s = ceil(n / kPointBudget)),
+/// says so in the corner ("showing 20,000 of 100,000 experiences (one in 5)"), and
+/// hover and click find only the drawn points; the current experience, its
+/// neighbours and the selection keep their marks whether sampled or not.
 class ExperienceMapView : public QWidget {
   Q_OBJECT
  public:
@@ -47,6 +53,12 @@ class ExperienceMapView : public QWidget {
   void setPoints(std::vector<MapPoint> points);
   const std::vector<MapPoint>& points() const { return points_; }
   size_t pointCount() const { return points_.size(); }
+  /// At most this many dots are drawn; beyond it an even sample (see the class comment).
+  static constexpr size_t kPointBudget = 20000;
+  /// Every how many points one is drawn (1 within the budget).
+  size_t sampleStride() const { return points_.size() <= kPointBudget ? 1 : (points_.size() + kPointBudget - 1) / kPointBudget; }
+  /// How many dots are drawn.
+  size_t drawnPointCount() const { return (points_.size() + sampleStride() - 1) / sampleStride(); }
   /// The robot's current experience (ringed), or nullopt.
   void setCurrent(std::optional<int64_t> id);
   std::optional<int64_t> current() const { return current_; }

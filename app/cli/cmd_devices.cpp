@@ -9,6 +9,7 @@
 #include "app/cli/command.h"
 #include "app/cli/options.h"
 #include "app/runtime/device_sources.h"
+#include "app/runtime/runtime_info.h"
 #include "devices/drum_source.h"
 
 namespace eiha::cli {
@@ -42,6 +43,7 @@ int listDevices(const std::vector<std::string>& args) {
     }
   }
   if (!found) std::cout << "  (none)\n";
+  std::cout << eiha::app::distanceKernelLine() << "\n";
   std::cout << "Eye tracker: --eye-tracker pupil://HOST[:PORT] (Pupil Capture's Pupil Remote, default port 50020)\n";
   return 0;
 }

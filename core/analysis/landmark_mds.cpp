@@ -1,8 +1,50 @@
 #include "core/analysis/landmark_mds.h"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "core/information_distance.h"
 
 namespace eiha::core {
+
+void LandmarkWindows::add(const ExperienceWindow& window) {
+  if (!windows_.empty() &&
+      (window.variables() != windows_.front().variables() || window.horizon() != windows_.front().horizon()))
+    throw std::invalid_argument("landmark windows differ in shape");
+  if (windows_.empty() && window.horizon() >= 1 && window.horizon() <= kernel::kMaxPackedHorizon && window.hasMasks())
+    blocks_ = std::make_unique<kernel::WindowBlocks>(window.variables(), window.horizon());
+  if (blocks_) blocks_->append(window);
+  windows_.push_back(window);
+}
+
+Eigen::VectorXd LandmarkWindows::distancesFrom(const ExperienceWindow& window) const {
+  const Eigen::Index k = static_cast<Eigen::Index>(windows_.size());
+  Eigen::VectorXd d(k);
+  if (!blocks_) {
+    for (Eigen::Index i = 0; i < k; ++i) d(i) = InformationDistance::distance(window, windows_[static_cast<size_t>(i)]);
+    return d;
+  }
+  const kernel::ExpandedQuery query(window);
+  const kernel::WindowBlocks::View view = blocks_->view();
+  scratch_.resize(2 * kernel::kLanes * window.variables() + 1);
+  double lanes[kernel::kLanes];
+  for (size_t b = 0; b < blocks_->blocks(); ++b) {
+    kernel::blockDistances(kernel::selectedPath(), query, view, b, lanes, scratch_.data());
+    for (size_t l = 0; l < kernel::kLanes && b * kernel::kLanes + l < windows_.size(); ++l)
+      d(static_cast<Eigen::Index>(b * kernel::kLanes + l)) = lanes[l];
+  }
+  return d;
+}
+
+Eigen::MatrixXd LandmarkWindows::distanceMatrix() const {
+  const Eigen::Index k = static_cast<Eigen::Index>(windows_.size());
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(k, k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const Eigen::VectorXd row = distancesFrom(windows_[static_cast<size_t>(i)]);
+    for (Eigen::Index j = i + 1; j < k; ++j) d(i, j) = d(j, i) = row(j);
+  }
+  return d;
+}
 
 std::optional<LandmarkMds> LandmarkMds::fit(const Eigen::MatrixXd& landmarkDistances, int dimensions) {
   const Eigen::Index k = landmarkDistances.rows();

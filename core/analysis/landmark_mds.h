@@ -1,8 +1,13 @@
 #pragma once
 
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Dense>
+
+#include "core/distance_kernel.h"
+#include "core/experience_window.h"
 
 namespace eiha::core {
 
@@ -43,6 +48,27 @@ class LandmarkMds {
   Eigen::VectorXd meanSquaredDistance_;      // k: column means of the squared distances
   Eigen::MatrixXd landmarkCoordinates_;      // k x dimensions
   Eigen::VectorXd eigenvalues_;              // dimensions
+};
+
+/// The landmarks' windows packed for the bit-sliced distance kernel, so that a new
+/// point's k distances to them cost one pass over ceil(k / 8) blocks (a few
+/// microseconds at k = 24, 107 variables, h = 20) instead of k separate distances.
+/// Distances are InformationDistance's, bit for bit. Windows above
+/// kernel::kMaxPackedHorizon samples are compared with InformationDistance directly.
+class LandmarkWindows {
+ public:
+  /// Adds a landmark (all of one shape).
+  void add(const ExperienceWindow& window);
+  size_t size() const { return windows_.size(); }
+  /// Distances (mean bits per variable) from `window` to every landmark, in the order added.
+  Eigen::VectorXd distancesFrom(const ExperienceWindow& window) const;
+  /// The symmetric k x k matrix of landmark distances (d(i, j) for i < j, mirrored; zero diagonal).
+  Eigen::MatrixXd distanceMatrix() const;
+
+ private:
+  std::vector<ExperienceWindow> windows_;
+  std::unique_ptr<kernel::WindowBlocks> blocks_;
+  mutable std::vector<double> scratch_;
 };
 
 /// A similarity transform y = scale * R x + t that maps one 2-D layout onto another.

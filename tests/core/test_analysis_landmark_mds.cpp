@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/analysis/landmark_mds.h"
+#include "core/information_distance.h"
 
 namespace {
 
@@ -140,3 +141,36 @@ TEST(Procrustes, ScaleOnlyWhenAllowed) {
 }
 
 }  // namespace
+
+// Packed landmarks give each window's distances to them exactly as InformationDistance does
+// (bit for bit), for 19 landmarks (three blocks, the last partly filled), and the landmark
+// matrix is those distances mirrored with a zero diagonal.
+TEST(LandmarkWindows, DistancesAreTheEnginesBitForBit) {
+  std::mt19937 rng(53);
+  auto randomWindow = [&] {
+    std::vector<uint8_t> bins(30 * 20);
+    for (size_t k = 0; k < 30; ++k) {
+      const unsigned spread = 1 + rng() % 6;
+      for (size_t j = 0; j < 20; ++j) bins[k * 20 + j] = static_cast<uint8_t>(rng() % spread);
+    }
+    return eiha::core::ExperienceWindow(30, 20, bins);
+  };
+  eiha::core::LandmarkWindows landmarks;
+  std::vector<eiha::core::ExperienceWindow> windows;
+  for (int i = 0; i < 19; ++i) {
+    windows.push_back(randomWindow());
+    landmarks.add(windows.back());
+  }
+  const eiha::core::ExperienceWindow point = randomWindow();
+  const Eigen::VectorXd d = landmarks.distancesFrom(point);
+  ASSERT_EQ(d.size(), 19);
+  for (int i = 0; i < 19; ++i) EXPECT_EQ(d(i), eiha::core::InformationDistance::distance(point, windows[i]));
+  const Eigen::MatrixXd m = landmarks.distanceMatrix();
+  for (int i = 0; i < 19; ++i) {
+    EXPECT_EQ(m(i, i), 0.0);
+    for (int j = i + 1; j < 19; ++j) {
+      EXPECT_EQ(m(i, j), eiha::core::InformationDistance::distance(windows[i], windows[j]));
+      EXPECT_EQ(m(j, i), m(i, j));
+    }
+  }
+}

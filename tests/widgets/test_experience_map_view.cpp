@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QTest>
@@ -113,6 +115,51 @@ TEST(ExperienceMapView, ClickReportsTheExperience) {
   const QImage shot = map.grab().toImage();
   const QPoint ring = (map.widgetPosition(*map.find(6)) + QPointF(9, 0)).toPoint();
   EXPECT_GT(qGray(shot.pixel(ring)), 200);
+}
+
+// 100 000 experiences exceed the budget of 20 000 dots: every 5th (100 000 / 20 000) is
+// drawn, i.e. indices 0, 5, 10, ...; the corner says so; hover finds drawn points only.
+TEST(ExperienceMapView, BeyondThePointBudgetAnEvenSampleIsDrawn) {
+  ExperienceMapView map;
+  map.resize(400, 400);
+  std::vector<MapPoint> points;
+  for (int64_t i = 0; i < 100000; ++i) points.push_back(point(i + 1, static_cast<double>(i % 1000), 0.0, 1.0, 0, 1));
+  points[1].x = 0.0;      // index 1 (not drawn), alone in the top-left corner
+  points[1].y = 1000.0;
+  points[5].x = 1000.0;   // index 5 (drawn), alone in the top-right corner
+  points[5].y = 1000.0;
+  map.setPoints(points);
+  EXPECT_EQ(map.sampleStride(), 5u);
+  EXPECT_EQ(map.drawnPointCount(), 20000u);
+  const QImage shot = map.grab().toImage();
+  const QPointF undrawn = map.widgetPosition(*map.find(2)), drawn = map.widgetPosition(*map.find(6));
+  EXPECT_EQ(shot.pixelColor(undrawn.toPoint()), map.palette().color(QPalette::Base));
+  EXPECT_NE(shot.pixelColor(drawn.toPoint()), map.palette().color(QPalette::Base));
+  EXPECT_FALSE(map.pointAt(undrawn).has_value());
+  EXPECT_EQ(map.pointAt(drawn), std::optional<int64_t>(6));
+
+  // 50 001 points: stride ceil(50 001 / 20 000) = 3, drawn ceil(50 001 / 3) = 16 667.
+  points.resize(50001);
+  map.setPoints(points);
+  EXPECT_EQ(map.sampleStride(), 3u);
+  EXPECT_EQ(map.drawnPointCount(), 16667u);
+  // Within the budget everything is drawn.
+  points.resize(20000);
+  map.setPoints(points);
+  EXPECT_EQ(map.sampleStride(), 1u);
+  EXPECT_EQ(map.drawnPointCount(), 20000u);
+  if (const char* dir = std::getenv("EIHA_SCREENSHOT_DIR")) {
+    for (auto& p : points) p.y = static_cast<double>((p.id * 7919) % 1000);
+    points.resize(100000, points.back());
+    for (int64_t i = 20000; i < 100000; ++i) {
+      points[static_cast<size_t>(i)].id = i + 1;
+      points[static_cast<size_t>(i)].x = static_cast<double>(i % 1000);
+      points[static_cast<size_t>(i)].y = static_cast<double>((i * 7919) % 1000);
+      points[static_cast<size_t>(i)].value = static_cast<double>(i % 200) / 100.0;
+    }
+    map.setPoints(points);
+    map.grab().save(QString::fromUtf8(dir) + "/experience_map_100k.png");
+  }
 }
 
 TEST(ExperienceTableModel, SortsNumericallyThroughAProxy) {
