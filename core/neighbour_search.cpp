@@ -1,6 +1,8 @@
 #include "core/neighbour_search.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <thread>
 
 #include "core/information_distance.h"
 
@@ -19,30 +21,179 @@ std::optional<ActionId> Experience::dominantAction() const {
   return static_cast<ActionId>(best);
 }
 
-void LinearScanSearch::insert(const Experience* experience) { items_.push_back(experience); }
+namespace {
 
-void LinearScanSearch::remove(ExperienceId id) {
-  auto it = std::find_if(items_.begin(), items_.end(), [id](const Experience* e) { return e->id == id; });
-  if (it != items_.end()) items_.erase(it);
+/// Result order: (distance, id).
+bool before(const SearchHit& a, const SearchHit& b) {
+  return a.distance < b.distance || (a.distance == b.distance && a.experience->id < b.experience->id);
 }
 
-std::vector<SearchHit> LinearScanSearch::nearest(const Experience& query, size_t k, double maxDistance,
-                                                 const std::function<bool(const Experience&)>& accept) const {
-  std::vector<SearchHit> hits;
-  for (const Experience* e : items_) {
-    if (e->id == query.id || (accept && !accept(*e))) continue;
-    const double d = InformationDistance::distance(query.window, e->window);
-    if (d < maxDistance) hits.push_back({e, d});
+/// The k best hits seen so far (a max-heap on `before`: the worst kept hit on top).
+class BestHits {
+ public:
+  BestHits(size_t k, double maxDistance) : k_(k), maxDistance_(maxDistance) { hits_.reserve(k + 1); }
+  /// Hits must be closer than this (the radius, or the k-th best once k are kept).
+  double threshold() const { return hits_.size() == k_ ? hits_.front().distance : maxDistance_; }
+  void offer(const SearchHit& hit) {
+    if (!(hit.distance < maxDistance_)) return;
+    if (hits_.size() < k_) {
+      hits_.push_back(hit);
+      std::push_heap(hits_.begin(), hits_.end(), before);
+    } else if (before(hit, hits_.front())) {
+      std::pop_heap(hits_.begin(), hits_.end(), before);
+      hits_.back() = hit;
+      std::push_heap(hits_.begin(), hits_.end(), before);
+    }
   }
-  auto before = [](const SearchHit& a, const SearchHit& b) {
-    return a.distance < b.distance || (a.distance == b.distance && a.experience->id < b.experience->id);
-  };
+  std::vector<SearchHit>& hits() { return hits_; }
+
+ private:
+  size_t k_;
+  double maxDistance_;
+  std::vector<SearchHit> hits_;
+};
+
+void sortAndCut(std::vector<SearchHit>& hits, size_t k) {
   if (hits.size() > k) {
     std::partial_sort(hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(k), hits.end(), before);
     hits.resize(k);
   } else {
     std::sort(hits.begin(), hits.end(), before);
   }
+}
+
+}  // namespace
+
+struct LinearScanSearch::RangeResult {
+  std::vector<SearchHit> hits;
+  uint64_t candidates = 0, pruned = 0, blocks = 0, blocksSkipped = 0;
+};
+
+LinearScanSearch::LinearScanSearch(LinearScanOptions options) : options_(options) {
+  if (options_.threads < 1) throw std::invalid_argument("a search needs at least one thread");
+  if (!kernel::unsupportedReason(options_.path).empty())
+    throw std::invalid_argument(std::string("kernel path ") + kernel::pathName(options_.path) + ": " +
+                                kernel::unsupportedReason(options_.path));
+}
+
+void LinearScanSearch::insert(const Experience* experience) {
+  const ExperienceWindow& w = experience->window;
+  if (slots_.empty()) {
+    variables_ = w.variables();
+    horizon_ = w.horizon();
+    blocks_.reset();
+    if (horizon_ >= 1 && horizon_ <= kernel::kMaxPackedHorizon && w.hasMasks())
+      blocks_ = std::make_unique<kernel::WindowBlocks>(variables_, horizon_);
+  }
+  if (w.variables() != variables_ || w.horizon() != horizon_)
+    throw std::invalid_argument("experience windows differ in shape");
+  if (blocks_) blocks_->append(w);
+  slotOf_[experience->id] = slots_.size();
+  slots_.push_back(experience);
+}
+
+void LinearScanSearch::remove(ExperienceId id) {
+  auto it = slotOf_.find(id);
+  if (it == slotOf_.end()) return;
+  const size_t index = it->second;
+  slotOf_.erase(it);
+  if (blocks_) blocks_->moveLastTo(index);
+  if (index + 1 != slots_.size()) {
+    slots_[index] = slots_.back();
+    slotOf_[slots_[index]->id] = index;
+  }
+  slots_.pop_back();
+}
+
+double LinearScanSearch::packedBytesPerExperience() const { return blocks_ ? blocks_->bytesPerWindow() : 0.0; }
+
+LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery& query,
+                                                     const kernel::WindowBlocks::View& stored, ExperienceId queryId,
+                                                     size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
+                                                     const std::function<bool(const Experience&)>& accept) const {
+  constexpr size_t kLanes = kernel::kLanes;
+  RangeResult result;
+  BestHits best(k, maxDistance);
+  // The lower bound in units of the quantised gap (see the class comment).
+  const double n = static_cast<double>(variables_);
+  const double gapPerBit = kernel::quantisationScale(horizon_) * n * static_cast<double>(horizon_);
+  std::vector<double> scratch(2 * kLanes * variables_ + 1);
+  uint32_t gaps[kLanes];
+  double distances[kLanes];
+  for (size_t b = firstBlock; b < endBlock; ++b) {
+    ++result.blocks;
+    const size_t lanes = std::min(kLanes, slots_.size() - b * kLanes);
+    if (options_.lowerBound) kernel::blockMarginalGaps(query, stored, b, gaps);
+    const double limit = (best.threshold() + 1e-9) * gapPerBit;
+    unsigned live = 0;  // bit l: lane l is a candidate still in the running
+    for (size_t l = 0; l < lanes; ++l) {
+      const Experience* e = slots_[b * kLanes + l];
+      if (e->id == queryId) continue;
+      ++result.candidates;
+      if (options_.lowerBound && static_cast<double>(gaps[l]) - n > limit) {
+        ++result.pruned;
+        continue;
+      }
+      if (accept && !accept(*e)) continue;
+      live |= 1u << l;
+    }
+    if (!live) {
+      ++result.blocksSkipped;
+      continue;
+    }
+    kernel::blockDistances(options_.path, query, stored, b, distances, scratch.data());
+    for (size_t l = 0; l < lanes; ++l)
+      if (live & (1u << l)) best.offer({slots_[b * kLanes + l], distances[l]});
+  }
+  result.hits = std::move(best.hits());
+  return result;
+}
+
+std::vector<SearchHit> LinearScanSearch::nearestUnpacked(const Experience& query, size_t k, double maxDistance,
+                                                         const std::function<bool(const Experience&)>& accept) const {
+  std::vector<SearchHit> hits;
+  for (const Experience* e : slots_) {
+    if (e->id == query.id || (accept && !accept(*e))) continue;
+    const double d = InformationDistance::distance(query.window, e->window);
+    if (d < maxDistance) hits.push_back({e, d});
+  }
+  sortAndCut(hits, k);
+  return hits;
+}
+
+std::vector<SearchHit> LinearScanSearch::nearest(const Experience& query, size_t k, double maxDistance,
+                                                 const std::function<bool(const Experience&)>& accept) const {
+  ++statistics_.queries;
+  if (slots_.empty() || k == 0) return {};
+  if (query.window.variables() != variables_ || query.window.horizon() != horizon_)
+    throw std::invalid_argument("experience windows differ in shape");
+  if (!blocks_) return nearestUnpacked(query, k, maxDistance, accept);
+
+  const kernel::ExpandedQuery expanded(query.window);
+  const kernel::WindowBlocks::View stored = blocks_->view();
+  const size_t blocks = blocks_->blocks();
+  const size_t threads = std::min<size_t>(static_cast<size_t>(options_.threads),
+                                          std::max<size_t>(1, slots_.size() / LinearScanOptions::kMinPerThread));
+  std::vector<RangeResult> parts(threads);
+  std::vector<std::thread> helpers;
+  const size_t per = (blocks + threads - 1) / threads;
+  for (size_t t = 1; t < threads; ++t) {
+    const size_t begin = std::min(blocks, t * per), end = std::min(blocks, (t + 1) * per);
+    helpers.emplace_back(
+        [&, t, begin, end] { parts[t] = scan(expanded, stored, query.id, begin, end, k, maxDistance, accept); });
+  }
+  parts[0] = scan(expanded, stored, query.id, 0, std::min(blocks, per), k, maxDistance, accept);
+  for (std::thread& helper : helpers) helper.join();
+
+  std::vector<SearchHit> hits;
+  for (RangeResult& part : parts) {
+    hits.insert(hits.end(), part.hits.begin(), part.hits.end());
+    statistics_.candidates += part.candidates;
+    statistics_.pruned += part.pruned;
+    statistics_.blocks += part.blocks;
+    statistics_.blocksSkipped += part.blocksSkipped;
+  }
+  sortAndCut(hits, k);
   return hits;
 }
 

@@ -10,6 +10,7 @@
 #include "app/cli/command.h"
 #include "app/cli/options.h"
 #include "app/runtime/device_sources.h"
+#include "app/runtime/runtime_info.h"
 #include "devices/drum_source.h"
 #include "devices/yarp/yarp_control_board.h"
 
@@ -87,6 +88,7 @@ int listDevices(const std::vector<std::string>& args) {
     }
   }
   if (!found) std::cout << "  (none)\n";
+  std::cout << eiha::app::distanceKernelLine() << "\n";
   std::cout << "Eye tracker: --eye-tracker pupil://HOST[:PORT] (Pupil Capture's Pupil Remote, default port 50020)\n";
   std::cout << "Robot: --robot yarp://NAMESERVER[/PREFIX] (the iCub over YARP; list it with --yarp)\n";
   return 0;
