@@ -10,6 +10,8 @@
 #include <QTabWidget>
 
 #include "app/version.h"
+#include "app/workbench/code_page.h"
+#include "app/workbench/code_shortcuts_dialog.h"
 #include "app/workbench/explore_page.h"
 #include "app/workbench/live_trial_controller.h"
 #include "app/workbench/run_page.h"
@@ -58,7 +60,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   explore_ = new ExplorePage(modes_);
   modes_->addTab(run_, tr("Run"));
   modes_->addTab(explore_, tr("Explore"));
-  modes_->addTab(placeholder(tr("Code mode: video coding of turns (planned)"), modes_), tr("Code"));
+  code_ = new CodePage(modes_);
+  modes_->addTab(code_, tr("Code"));
   modes_->addTab(placeholder(tr("Results mode: per-condition statistics (planned)"), modes_), tr("Results"));
   setCentralWidget(modes_);
 
@@ -85,10 +88,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       viewMenu->addAction(tr("&Run mode"), QKeySequence(Qt::CTRL | Qt::Key_F1), this, [this] { setMode(Mode::Run); });
   auto* exploreMode = viewMenu->addAction(tr("&Explore mode"), QKeySequence(Qt::CTRL | Qt::Key_F2), this,
                                           [this] { setMode(Mode::Explore); });
+  auto* codeMode =
+      viewMenu->addAction(tr("&Code mode"), QKeySequence(Qt::CTRL | Qt::Key_F3), this, [this] { setMode(Mode::Code); });
   (void)runMode;
   (void)exploreMode;
+  (void)codeMode;
   viewMenu->addSeparator();
   for (QDockWidget* dock : run_->docks()) viewMenu->addAction(dock->toggleViewAction());
+  QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
+  helpMenu->addAction(tr("&Keyboard shortcuts"), QKeySequence(Qt::CTRL | Qt::Key_Slash), this,
+                      &MainWindow::showKeyboardShortcuts);
 
   connect(controller_, &LiveTrialController::trialStarted, this, [this](qint64 id) {
     lastFailure_.clear();
@@ -113,6 +122,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             lastFailure_.clear();
             explore_->browser()->refresh(run_->setup()->databasePath());
             explore_->browser()->select(id);
+            code_->browser()->refresh(run_->setup()->databasePath());
           });
   connect(controller_, &LiveTrialController::trialFailed, this, [this](const QString& message) {
     lastFailure_ = message;
@@ -130,6 +140,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   for (Mode m : {Mode::Run, Mode::Explore, Mode::Code, Mode::Results})
     if (savedMode == QLatin1String(modeKey(m))) setMode(m);
   explore_->browser()->refresh(run_->setup()->databasePath());
+  code_->browser()->refresh(run_->setup()->databasePath());
   statusBar()->showMessage(tr("Ready"));
 }
 
@@ -138,6 +149,16 @@ MainWindow::~MainWindow() = default;
 void MainWindow::setMode(Mode mode) { modes_->setCurrentIndex(static_cast<int>(mode)); }
 
 MainWindow::Mode MainWindow::mode() const { return static_cast<Mode>(modes_->currentIndex()); }
+
+void MainWindow::showKeyboardShortcuts() {
+  std::vector<CodeKeyBinding> windowKeys;
+  for (QMenu* menu : menuBar()->findChildren<QMenu*>())
+    for (QAction* action : menu->actions())
+      if (!action->shortcut().isEmpty())
+        windowKeys.push_back({action->shortcut().toString(QKeySequence::NativeText), action->text().remove(QLatin1Char('&'))});
+  KeyboardShortcutsDialog dialog(windowKeys, code_->keyBindings(), this);
+  dialog.exec();
+}
 
 void MainWindow::saveSettings() const {
   WorkbenchSettings::setValue(WorkbenchSettings::WindowGeometry, saveGeometry());

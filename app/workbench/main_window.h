@@ -10,12 +10,13 @@ class DeviceStatusStrip;
 
 namespace eiha::app {
 
+class CodePage;
 class ExplorePage;
 class LiveTrialController;
 class RunPage;
 
 /// The workbench's main window: a thin shell that assembles the modes (Run,
-/// Explore; Code and Results are placeholders for later), the status bar
+/// Explore, Code; Results is a placeholder for later), the status bar
 /// and the window-wide shortcuts, and restores the window layout and last
 /// choices from the settings. GUI thread only.
 class MainWindow : public QMainWindow {
@@ -30,6 +31,9 @@ class MainWindow : public QMainWindow {
   Mode mode() const;
   RunPage* runPage() const { return run_; }
   ExplorePage* explorePage() const { return explore_; }
+  CodePage* codePage() const { return code_; }
+  /// Help > Keyboard shortcuts (modal).
+  void showKeyboardShortcuts();
   LiveTrialController* trialController() const { return controller_; }
   widgets::DeviceStatusStrip* statusStrip() const { return statusStrip_; }
   /// Saves geometry, dock layout, mode and the setup's choices (also done on close).
@@ -42,6 +46,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* modes_;
   RunPage* run_;
   ExplorePage* explore_;
+  CodePage* code_;
   widgets::DeviceStatusStrip* statusStrip_;
   LiveTrialController* controller_;
   QString lastFailure_;  // why the running trial failed, shown with its end

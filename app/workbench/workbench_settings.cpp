@@ -28,6 +28,9 @@ const SettingKey WorkbenchSettings::TimeLimitMinutes{"controls/time_limit_min", 
 const SettingKey WorkbenchSettings::Speed{"controls/speed", 1.0};
 const SettingKey WorkbenchSettings::MapColourMode{"views/map_colour_mode", QStringLiteral("value")};
 const SettingKey WorkbenchSettings::GridVisible{"views/grid_visible", true};
+const SettingKey WorkbenchSettings::Coder{"code/coder", QString()};
+const SettingKey WorkbenchSettings::BlindCoding{"code/blind", false};
+const SettingKey WorkbenchSettings::CodeLayout{"code/layout", 0};
 
 void WorkbenchSettings::migrate(QSettings& settings) {
   // Version 1 is the first layout of keys; later versions rename keys here.

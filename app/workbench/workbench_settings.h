@@ -46,6 +46,10 @@ class WorkbenchSettings {
   // Views
   static const SettingKey MapColourMode;  ///< "value" or "action"
   static const SettingKey GridVisible;    ///< robot camera 8x8 grid overlay
+  // Code mode
+  static const SettingKey Coder;        ///< the coder's name ("" = not chosen yet)
+  static const SettingKey BlindCoding;  ///< hide other coders and the proposed turns
+  static const SettingKey CodeLayout;   ///< videos: 0 side by side, 1 robot camera, 2 scene camera, 3 external
 
   /// Migrates keys of older versions to the current ones (version 2: a device source is
   /// "simulated" or "real", its address a key of its own).
