@@ -16,6 +16,7 @@ constexpr int kLabelWidth = 118;    // px
 constexpr int kAxisHeight = 18;     // px
 constexpr int kRowHeight = 24;      // px, a track of blocks or points
 constexpr int kCurveRowHeight = 44;  // px, a track with curves
+constexpr int kLaneHeight = 17;      // px, one lane of a track with overlapping items
 constexpr double kEdgeGrab_px = 5.0;
 constexpr int64_t kMinimumSpan_ms = 200;
 const QColor kPlayheadColour(0xe0, 0x30, 0x30);
@@ -38,8 +39,35 @@ CodingTimeline::CodingTimeline(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::NoFocus);  // the page handles the keys
 }
 
+void CodingTimeline::assignLanes(Track& track) {
+  // Greedy interval colouring in start order: each item takes the first lane free at its start.
+  std::vector<size_t> order(track.items.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return track.items[a].start_ms < track.items[b].start_ms; });
+  std::vector<int64_t> laneEnd;
+  track.lanes.assign(track.items.size(), 0);
+  for (size_t i : order) {
+    const Item& item = track.items[i];
+    size_t lane = 0;
+    while (lane < laneEnd.size() && laneEnd[lane] > item.start_ms) ++lane;
+    if (lane == laneEnd.size()) laneEnd.push_back(item.end_ms);
+    laneEnd[lane] = std::max(item.end_ms, item.start_ms + (item.point() ? 0 : 1));
+    track.lanes[i] = static_cast<int>(lane);
+  }
+  track.laneCount = std::max<int>(1, static_cast<int>(laneEnd.size()));
+}
+
+QRectF CodingTimeline::laneRect(const Track& track, size_t item, const QRectF& lane) const {
+  if (track.laneCount <= 1 || item >= track.lanes.size()) return lane;
+  const double h = lane.height() / track.laneCount;
+  return QRectF(lane.left(), lane.top() + h * track.lanes[item], lane.width(), h);
+}
+
 void CodingTimeline::setTracks(std::vector<Track> tracks) {
   tracks_ = std::move(tracks);
+  for (Track& t : tracks_)
+    if (t.curves.empty()) assignLanes(t);
   if (!track(selectedTrack_)) {
     selectedTrack_.clear();
     for (const Track& t : tracks_)
@@ -53,6 +81,7 @@ void CodingTimeline::setTracks(std::vector<Track> tracks) {
 }
 
 void CodingTimeline::setTrack(Track track) {
+  if (track.curves.empty()) assignLanes(track);
   for (Track& t : tracks_)
     if (t.key == track.key) {
       t = std::move(track);
@@ -161,7 +190,8 @@ int64_t CodingTimeline::snap(int64_t t_ms) const {
 }
 
 int CodingTimeline::rowHeight(const Track& track) const {
-  return track.curves.empty() ? kRowHeight : kCurveRowHeight;
+  if (!track.curves.empty()) return kCurveRowHeight;
+  return track.laneCount <= 1 ? kRowHeight : 6 + track.laneCount * kLaneHeight;
 }
 
 int CodingTimeline::rowTop(int index) const {
@@ -197,9 +227,13 @@ CodingTimeline::Hit CodingTimeline::hitTest(QPointF pos) const {
   hit.track = trackAt(pos.y());
   if (hit.track < 0 || pos.x() < kLabelWidth) return hit;
   const Track& track = tracks_[static_cast<size_t>(hit.track)];
+  const int top = rowTop(hit.track);
+  const QRectF row(kLabelWidth, top, width() - kLabelWidth, rowHeight(track));
   double best = kEdgeGrab_px + 1;
   for (size_t i = 0; i < track.items.size(); ++i) {
     const Item& item = track.items[i];
+    const QRectF band = laneRect(track, i, row.adjusted(0, 3, 0, -3));
+    if (track.laneCount > 1 && (pos.y() < band.top() || pos.y() > band.bottom())) continue;
     const double x0 = xOf(item.start_ms), x1 = xOf(item.end_ms);
     if (item.point()) {
       const double d = std::abs(pos.x() - x0);
@@ -347,9 +381,10 @@ void CodingTimeline::paintTrack(QPainter& painter, int index, const QRectF& row)
     painter.setPen(QPen(curve.colour, 1.3));
     painter.drawPath(path);
   }
-  // Items.
-  for (const Item& original : track.items) {
-    Item item = original;
+  // Items, overlapping ones on stacked lanes; a point's label when there is room before the next item.
+  for (size_t n = 0; n < track.items.size(); ++n) {
+    Item item = track.items[n];
+    const QRectF band = laneRect(track, n, lane.adjusted(0, 3, 0, -3));
     const bool dragged = drag_ && !drag_->background && drag_->hit.track == index &&
                          drag_->hit.item >= 0 && track.items[static_cast<size_t>(drag_->hit.item)].id == item.id;
     if (dragged) item.start_ms = drag_->start_ms, item.end_ms = drag_->end_ms;
@@ -359,12 +394,18 @@ void CodingTimeline::paintTrack(QPainter& painter, int index, const QRectF& row)
     if (item.point()) {
       const double x = xOf(item.start_ms);
       painter.setPen(QPen(colour, isSelected ? 3.0 : 2.0));
-      painter.drawLine(QPointF(x, lane.top() + 3), QPointF(x, lane.bottom() - 3));
+      painter.drawLine(QPointF(x, band.top()), QPointF(x, band.bottom()));
+      const double next = n + 1 < track.items.size() ? xOf(track.items[n + 1].start_ms) : lane.right();
+      if (!item.label.isEmpty() && metrics.horizontalAdvance(item.label) + 8 < next - x) {
+        painter.setPen(colour.darker(130));
+        painter.drawText(QRectF(x + 3, band.top(), next - x - 4, band.height()), Qt::AlignVCenter | Qt::AlignLeft,
+                         item.label);
+      }
       continue;
     }
     const double x0 = xOf(item.start_ms);
     const double x1 = std::max(x0 + 1.5, xOf(item.end_ms));
-    const QRectF box(x0, lane.top() + 3, x1 - x0, lane.height() - 6);
+    const QRectF box(x0, band.top(), x1 - x0, band.height());
     painter.fillRect(box, colour);
     if (isSelected) {
       painter.setPen(QPen(palette().color(QPalette::Text), 2.0));

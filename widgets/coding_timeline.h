@@ -44,6 +44,9 @@ class CodingTimeline : public QWidget {
     std::vector<Item> items;  ///< by start time
     std::vector<Curve> curves;
     bool editable = false;  ///< edges draggable, items selectable for editing
+    /// Lane of each item (overlapping items are stacked; filled in by the timeline).
+    std::vector<int> lanes;
+    int laneCount = 1;
   };
 
   explicit CodingTimeline(QWidget* parent = nullptr);
@@ -121,6 +124,9 @@ class CodingTimeline : public QWidget {
     bool moved = false;
   };
   int rowHeight(const Track& track) const;
+  static void assignLanes(Track& track);
+  /// The vertical band of an item's lane inside its track's row.
+  QRectF laneRect(const Track& track, size_t item, const QRectF& lane) const;
   int rowTop(int index) const;
   int trackAt(double y) const;
   Hit hitTest(QPointF pos) const;

@@ -136,8 +136,9 @@ CodePage::CodePage(QWidget* parent) : QWidget(parent) {
   auto* vertical = new QSplitter(Qt::Vertical, this);
   vertical->addWidget(videos_);
   vertical->addWidget(column({criterion_, legend_}, timeline_));
-  vertical->setStretchFactor(0, 3);
-  vertical->setStretchFactor(1, 2);
+  vertical->setStretchFactor(0, 1);
+  vertical->setStretchFactor(1, 1);
+  vertical->setSizes({420, 480});
 
   auto* coding = column({title_}, vertical, bar);
   browser_ = new SessionBrowser(this);
@@ -163,6 +164,7 @@ CodePage::CodePage(QWidget* parent) : QWidget(parent) {
     WorkbenchSettings::setValue(WorkbenchSettings::Coder, name.trimmed());
     cancelOpenEvent();
     refreshTracks();
+    timeline_->setSelectedTrack(coderTrackKey());
   });
   connect(blind_, &QCheckBox::toggled, this, [this](bool on) {
     WorkbenchSettings::setValue(WorkbenchSettings::BlindCoding, on);
@@ -739,7 +741,7 @@ void CodePage::refreshTracks() {
     face.items.push_back({start, start, std::max(end, start + 1), tr("face lost"), QColor(0x9a, 0x9a, 0xa6)});
   }
   tracks.push_back(std::move(face));
-  Track beats{QStringLiteral("beats"), tr("beats (human / robot)"), {}, {}, false};
+  Track beats{QStringLiteral("beats"), tr("beats"), {}, {}, false};
   for (const auto& [t, velocity] : blocks.humanBeats_s) {
     const auto ms = static_cast<int64_t>(std::llround(t * 1000));
     beats.items.push_back({ms, ms, ms, tr("beat %1").arg(velocity, 0, 'f', 2), widgets::ActionPalette::behaviourColour(1)});
@@ -750,7 +752,7 @@ void CodePage::refreshTracks() {
   }
   std::sort(beats.items.begin(), beats.items.end(), [](const Item& a, const Item& b) { return a.start_ms < b.start_ms; });
   tracks.push_back(std::move(beats));
-  Track scores{QStringLiteral("scores"), tr("gaze on robot, scores"), {}, {}, false};
+  Track scores{QStringLiteral("scores"), tr("gaze, scores"), {}, {}, false};
   widgets::CodingTimeline::Curve attention{tr("gaze on robot"), QColor(0x2c, 0x7f, 0xb8), {}};
   widgets::CodingTimeline::Curve hide{tr("hide score"), widgets::ActionPalette::behaviourColour(0), {}};
   widgets::CodingTimeline::Curve drum{tr("drum score"), widgets::ActionPalette::behaviourColour(1), {}};
@@ -764,11 +766,15 @@ void CodePage::refreshTracks() {
   // Proposed turns (hidden in blind coding).
   if (!blindCoding()) {
     Track proposed{kProposedTrack, tr("proposed turns"), {}, {}, false};
-    for (size_t i : openProposals()) {
+    // Open proposals in the code's colour; those the coder accepted faded and ticked; rejected ones gone.
+    for (size_t i = 0; i < trial_->proposals.size(); ++i) {
+      if (rejected_[i]) continue;
       const auto& p = trial_->proposals[i];
+      const bool done = proposalDone(i);
       QColor colour = colourOf(p.label);
-      colour.setAlpha(150);
-      proposed.items.push_back({static_cast<int64_t>(i), p.start_ms, p.end_ms, q(p.label), colour});
+      colour.setAlpha(done ? 60 : 170);
+      proposed.items.push_back({static_cast<int64_t>(i), p.start_ms, p.end_ms,
+                                done ? QStringLiteral("\u2713 ") + q(p.label) : q(p.label), colour});
     }
     tracks.push_back(std::move(proposed));
   }

@@ -9,6 +9,8 @@
 #include <functional>
 
 #include "app/workbench/experience_projector.h"
+#include "core/analysis/interaction_log.h"
+#include "core/analysis/turn_analysis.h"
 #include "core/experience_window.h"
 #include "sessions/database.h"
 #include "sessions/event_dao.h"
@@ -46,6 +48,16 @@ std::shared_ptr<ExploreData> loadExploreData(const std::string& databasePath, in
   data->frames = sessions::FrameDao(database.connection()).frames(trialId);
   report(35);
   data->events = sessions::EventDao(database.connection()).events(trialId);
+  std::vector<core::TrialEvent> events;
+  for (const auto& e : data->events) events.push_back({e.t_ms, e.kind, e.value, e.detailJson});
+  data->blocks = blocksOfEvents(events);
+  try {
+    const core::TurnAnalysis analysis = core::analyseTurns(core::InteractionLog::fromEvents(events));
+    data->turns = turnBlocks(analysis);
+    data->learned = learnedMarkers(analysis);
+  } catch (const std::exception&) {
+    // A log the analysis cannot read still shows its actions.
+  }
   data->experiences = sessions::ExperienceDao(database.connection()).experiences(trialId);
   for (const sessions::NeighbourRow& n : sessions::FrameDao(database.connection()).neighbours(trialId)) {
     data->neighboursByStep[n.step].push_back(n);

@@ -9,6 +9,7 @@
 
 #include <QString>
 
+#include "app/workbench/trial_event_view.h"
 #include "sessions/records.h"
 
 namespace eiha::app {
@@ -30,6 +31,11 @@ struct ExploreData {
   };
   std::unordered_map<int64_t, std::vector<Observation>> observations;
   std::unordered_map<int64_t, std::pair<double, double>> positions;  ///< map position per experience id
+  /// The events as view blocks (the mapping shared with the live views and Code mode).
+  TrialEventBlocks blocks;
+  /// The robot turns and learned markers of the paper's criterion on the log (empty when it cannot be read).
+  std::vector<widgets::ActionTimeline::Turn> turns;
+  std::vector<widgets::ActionTimeline::LearnedMarker> learned;
   QString robotVideoPath;                     ///< absolute path, empty when no video was recorded
   std::vector<int64_t> robotVideoFrameTimes;  ///< t_ms of each video frame, by index
 

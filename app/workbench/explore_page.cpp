@@ -180,50 +180,16 @@ void ExplorePage::show(std::shared_ptr<ExploreData> data) {
     scores_->addSample(f.t_ms / 1000.0, f.attention, f.hideScore, f.drumScore, f.reward);
   const double end = std::max(1.0, data_->duration_s());
   scores_->setTimeWindow(0, end);
-  std::vector<widgets::ActionTimeline::ActionBlock> blocks;
   drum_->clear();
-  for (const auto& e : data_->events) {
-    const double t_s = e.t_ms / 1000.0;
-    if (e.kind == "action_start") {
-      const auto name = core::jsonStringField(e.detailJson, "action");
-      const auto action = name ? core::ActionRepertoire::parse(*name) : std::nullopt;
-      if (!blocks.empty() && !blocks.back().end_s) blocks.back().end_s = t_s;
-      blocks.push_back({t_s, std::nullopt, action ? core::ActionRepertoire::index(*action) : 2,
-                        QString::fromStdString(name.value_or("?"))});
-    } else if (e.kind == "action_end") {
-      if (!blocks.empty() && !blocks.back().end_s) blocks.back().end_s = t_s;
-    } else if (e.kind == "beat") {
-      if (e.detailJson.find("robot") != std::string::npos)
-        drum_->addRobotHit(t_s);
-      else
-        drum_->addHumanBeat(t_s, e.value > 0 ? e.value : 1.0);
-    }
-  }
+  for (double t_s : data_->blocks.robotHits_s) drum_->addRobotHit(t_s);
+  for (const auto& [t_s, velocity] : data_->blocks.humanBeats_s) drum_->addHumanBeat(t_s, velocity);
   timeline_->clear();
-  timeline_->setBlocks(std::move(blocks));
+  timeline_->setBlocks(data_->blocks.actions);
   timeline_->setNow(end);
   timeline_->setTimeWindow(0, end);
   // Turns and learned markers from the recorded events (the paper's criterion).
-  std::vector<core::TrialEvent> events;
-  for (const auto& e : data_->events) events.push_back({e.t_ms, e.kind, e.value, e.detailJson});
-  try {
-    const core::TurnAnalysis analysis = core::analyseTurns(core::InteractionLog::fromEvents(events));
-    std::vector<widgets::ActionTimeline::Turn> turns;
-    for (const auto& turn : analysis.robotTurns)
-      turns.push_back({turn.start_ms / 1000.0, turn.end_ms / 1000.0, static_cast<int>(turn.game),
-                       turn.answer ? tr("answered") : tr("unanswered")});
-    timeline_->setTurns(std::move(turns));
-    std::vector<widgets::ActionTimeline::LearnedMarker> markers;
-    for (int b = 0; b < core::kBehaviourCount; ++b) {
-      const auto& outcome = analysis.outcomes[static_cast<size_t>(b)];
-      if (outcome.learned && outcome.learned_ms)
-        markers.push_back(
-            {*outcome.learned_ms / 1000.0, b, b == 0 ? tr("peek-a-boo learned") : tr("drumming learned")});
-    }
-    timeline_->setLearnedMarkers(std::move(markers));
-  } catch (const std::exception&) {
-    // A log the analysis cannot read still shows its actions.
-  }
+  timeline_->setTurns(data_->turns);
+  timeline_->setLearnedMarkers(data_->learned);
   slider_->setEnabled(!data_->frames.empty());
   slider_->setRange(0, data_->frames.empty() ? 0 : static_cast<int>(data_->frames.back().step));
   const double start_s = data_->duration_s();

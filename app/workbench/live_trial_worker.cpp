@@ -1,5 +1,7 @@
 #include "app/workbench/live_trial_worker.h"
 
+#include "app/workbench/trial_event_view.h"
+
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTimer>
@@ -58,19 +60,16 @@ class LiveTrialWorker::Feed : public TrialObserver {
   void eventHappened(const core::TrialEvent& event) override {
     LiveBatch& batch = worker_.building_;
     const double t_s = event.t_ms / 1000.0;
-    if (event.kind == "action_start") {
-      const auto name = core::jsonStringField(event.detail, "action");
-      const auto action = name ? core::ActionRepertoire::parse(*name) : std::nullopt;
-      batch.actions.push_back(
-          {t_s, action ? core::ActionRepertoire::index(*action) : -1, QString::fromStdString(name.value_or("?"))});
-      if (batch.actions.back().action < 0) batch.actions.back().action = 2;  // unknown: drawn as a no-op
-    } else if (event.kind == "action_end") {
+    const TrialEventView view = viewOfEvent(event);
+    if (view.kind == TrialEventView::Kind::ActionStart) {
+      batch.actions.push_back({t_s, view.actionColour, view.actionName});
+    } else if (view.kind == TrialEventView::Kind::ActionEnd) {
       batch.actions.push_back({t_s, -1, {}});
-    } else if (event.kind == "beat") {
-      if (event.detail.find("robot") != std::string::npos)
-        batch.robotHits.push_back(t_s);
-      else if (!(worker_.realDrum_ && event.detail.find("partner") != std::string::npos))
-        batch.humanBeats.emplace_back(t_s, event.value > 0 ? event.value : 1.0);  // a real drum replaces the partner's
+    } else if (view.kind == TrialEventView::Kind::RobotHit) {
+      batch.robotHits.push_back(t_s);
+    } else if (view.kind == TrialEventView::Kind::HumanBeat ||
+               (view.kind == TrialEventView::Kind::PartnerBeat && !worker_.realDrum_)) {
+      batch.humanBeats.emplace_back(t_s, view.velocity);  // a real drum replaces the partner's
     } else if (event.kind == "gaze" && worker_.pupil_) {
       // Pupil gaze: {"x": norm_x, "y": norm_y, ...}, origin bottom left.
       const QJsonObject detail = QJsonDocument::fromJson(QByteArray::fromStdString(event.detail)).object();
@@ -350,17 +349,8 @@ void LiveTrialWorker::publish(bool force) {
       turnsSeen_ = turns.robotTurns.size();
       learnedSeen_ = learned;
       batch.turnsChanged = true;
-      batch.turns.clear();
-      for (const core::RobotTurn& turn : turns.robotTurns)
-        batch.turns.push_back({turn.start_ms / 1000.0, turn.end_ms / 1000.0, static_cast<int>(turn.game),
-                               turn.answer ? tr("answered") : tr("unanswered")});
-      batch.learned.clear();
-      for (int b = 0; b < core::kBehaviourCount; ++b) {
-        const core::BehaviourOutcome& outcome = turns.outcomes[static_cast<size_t>(b)];
-        if (outcome.learned && outcome.learned_ms)
-          batch.learned.push_back(
-              {*outcome.learned_ms / 1000.0, b, b == 0 ? tr("peek-a-boo learned") : tr("drumming learned")});
-      }
+      batch.turns = turnBlocks(turns);
+      batch.learned = learnedMarkers(turns);
     }
   }
   std::lock_guard lock(batchMutex_);

@@ -3,6 +3,8 @@
 #include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QMessageBox>
 #include <QLabel>
 #include <QMenuBar>
 #include <QSplitter>
@@ -10,6 +12,7 @@
 #include <QTabWidget>
 
 #include "app/version.h"
+#include "app/workbench/code_interchange.h"
 #include "app/workbench/code_page.h"
 #include "app/workbench/code_shortcuts_dialog.h"
 #include "app/workbench/explore_page.h"
@@ -83,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addAction(action);
     speedMenu->addAction(action);
   }
+  addInterchangeMenus(trialMenu);
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto* runMode =
       viewMenu->addAction(tr("&Run mode"), QKeySequence(Qt::CTRL | Qt::Key_F1), this, [this] { setMode(Mode::Run); });
@@ -149,6 +153,64 @@ MainWindow::~MainWindow() = default;
 void MainWindow::setMode(Mode mode) { modes_->setCurrentIndex(static_cast<int>(mode)); }
 
 MainWindow::Mode MainWindow::mode() const { return static_cast<Mode>(modes_->currentIndex()); }
+
+qint64 MainWindow::interchangeTrial() const {
+  if (code_->trialId() != 0) return code_->trialId();
+  return explore_->data() ? explore_->data()->trial.id : 0;
+}
+
+void MainWindow::addInterchangeMenus(QMenu* trialMenu) {
+  trialMenu->addSeparator();
+  QMenu* exportMenu = trialMenu->addMenu(tr("&Export"));
+  struct Entry {
+    QString text;
+    TrialExportFormat format;
+    bool withMedia;
+    QString filter;
+  };
+  const Entry entries[] = {
+      {tr("ELAN (.eaf)..."), TrialExportFormat::Eaf, false, tr("ELAN (*.eaf)")},
+      {tr("ELAN (.eaf) with media..."), TrialExportFormat::Eaf, true, tr("ELAN (*.eaf)")},
+      {tr("BORIS (.boris)..."), TrialExportFormat::Boris, false, tr("BORIS (*.boris)")},
+      {tr("BORIS (.boris) with media..."), TrialExportFormat::Boris, true, tr("BORIS (*.boris)")},
+      {tr("Coded events (CSV)..."), TrialExportFormat::AnnotationsCsv, false, tr("CSV (*.csv)")},
+      {tr("Logged events (CSV)..."), TrialExportFormat::EventsCsv, false, tr("CSV (*.csv)")},
+      {tr("Frames (CSV)..."), TrialExportFormat::FramesCsv, false, tr("CSV (*.csv)")},
+  };
+  for (const Entry& entry : entries)
+    exportMenu->addAction(entry.text, this, [this, entry] {
+      const qint64 trial = interchangeTrial();
+      if (trial == 0) {
+        statusBar()->showMessage(tr("Open a trial in Code or Explore mode to export it."));
+        return;
+      }
+      const QString path = QFileDialog::getSaveFileName(this, tr("Export trial %1").arg(trial), QString(), entry.filter);
+      if (path.isEmpty()) return;
+      const InterchangeOutcome outcome =
+          exportTrialFile(this, run_->setup()->databasePath(), trial, entry.format, path, entry.withMedia);
+      statusBar()->showMessage(outcome.message);
+      if (!outcome.ok) QMessageBox::warning(this, tr("Export"), outcome.message);
+    });
+  trialMenu->addAction(tr("&Import annotations..."), this, [this] {
+    const qint64 trial = interchangeTrial();
+    if (trial == 0) {
+      statusBar()->showMessage(tr("Open a trial in Code or Explore mode to import annotations into it."));
+      return;
+    }
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import annotations into trial %1").arg(trial), QString(),
+                                                      tr("Annotations (*.eaf *.boris *.csv)"));
+    if (path.isEmpty()) return;
+    const QString database = run_->setup()->databasePath();
+    InterchangeOutcome outcome = importAnnotationFile(this, database, trial, path, code_->coder());
+    if (outcome.duplicate &&
+        QMessageBox::question(this, tr("Import"), outcome.message + tr("\n\nReplace what that import brought?")) ==
+            QMessageBox::Yes)
+      outcome = importAnnotationFile(this, database, trial, path, code_->coder(), true);
+    statusBar()->showMessage(outcome.message);
+    if (!outcome.ok) QMessageBox::warning(this, tr("Import"), outcome.message);
+    if (outcome.ok && code_->trialId() == trial) code_->openTrial(database, trial);
+  });
+}
 
 void MainWindow::showKeyboardShortcuts() {
   std::vector<CodeKeyBinding> windowKeys;

@@ -2,6 +2,7 @@
 
 #include <QMainWindow>
 
+class QMenu;
 class QTabWidget;
 
 namespace eiha::widgets {
@@ -34,6 +35,8 @@ class MainWindow : public QMainWindow {
   CodePage* codePage() const { return code_; }
   /// Help > Keyboard shortcuts (modal).
   void showKeyboardShortcuts();
+  /// The trial Trial > Export and Import work on: the one open in Code mode, else in Explore (0 = none).
+  qint64 interchangeTrial() const;
   LiveTrialController* trialController() const { return controller_; }
   widgets::DeviceStatusStrip* statusStrip() const { return statusStrip_; }
   /// Saves geometry, dock layout, mode and the setup's choices (also done on close).
@@ -41,6 +44,9 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void addInterchangeMenus(QMenu* trialMenu);
 
  private:
   QTabWidget* modes_;

@@ -7,15 +7,18 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QFile>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "app/workbench/code_interchange.h"
 #include "app/workbench/code_page.h"
 #include "app/workbench/code_session.h"
 #include "app/workbench/main_window.h"
+#include "app/workbench/session_browser.h"
 #include "core/analysis/coded_turns.h"
 #include "sessions/coding_dao.h"
 #include "sessions/database.h"
@@ -317,4 +320,94 @@ TEST_F(CodeMode, KeyboardShortcutsListEveryCodeKey) {
   for (const QString& k : {"Space", "Left", "Right", "Shift+Left", "Shift+Right", "Del", "Esc", "Ctrl+Z", "R", "H",
                            "D", "B", "O", "N"})
     EXPECT_TRUE(has(k)) << k.toStdString();
+}
+
+/// The picture in docs/screenshots/code-mode.png: the window in Code mode on a
+/// simulated trial, every proposal accepted by one coder (and every other one
+/// by a second coder), the view on the first game learned. Saved only when
+/// EIHA_CODE_SCREENSHOT names the file.
+class CodeModeScreenshot : public eiha::app::testing::WorkbenchTest {};
+
+TEST_F(CodeModeScreenshot, WindowInCodeMode) {
+  const char* file = std::getenv("EIHA_CODE_SCREENSHOT");
+  if (!file) GTEST_SKIP() << "set EIHA_CODE_SCREENSHOT=FILE.png to save the picture";
+  const int64_t trialId = eiha::app::testing::recordCodeTrial(databasePath_, 2400, 1);
+  eiha::app::MainWindow window;
+  window.resize(1600, 1000);
+  window.setMode(eiha::app::MainWindow::Mode::Code);
+  window.show();
+  window.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window));
+  CodePage* page = window.codePage();
+  page->browser()->refresh(databasePath_);
+  ASSERT_TRUE(page->openTrial(databasePath_, trialId)) << page->lastError().toStdString();
+  page->setFocus();
+  const auto proposals = page->trial()->proposals;
+  for (const char* coder : {"bob", "alice"}) {
+    page->setCoder(coder);
+    for (size_t i = 0; i < proposals.size(); i += coder[0] == 'b' ? 2 : 1) {
+      page->setPlayhead((proposals[i].start_ms + proposals[i].end_ms) / 2);
+      page->acceptProposal();
+    }
+  }
+  // The view: 50 s up to the first learned marker of alice's criterion (or the trial's first minute).
+  int64_t focus = 50'000;
+  if (const auto* criterion = page->timeline()->track("criterion"))
+    for (const auto& item : criterion->items)
+      if (item.point()) {
+        focus = item.start_ms;
+        break;
+      }
+  page->timeline()->setVisibleRange(std::max<int64_t>(0, focus - 45'000), focus + 8'000);
+  page->setPlayhead(focus + 2'000);
+  QTest::keyClick(page, Qt::Key_H);  // an open state event at the playhead
+  page->stepFrames(25);
+  QApplication::processEvents();
+  ASSERT_TRUE(window.grab().save(QString::fromLocal8Bit(file)));
+}
+
+TEST_F(CodeMode, ExportToElanAndImportBackAsAnotherCoder) {
+  page_->setCoder("alice");
+  codeState(Qt::Key_R, 10, 20);
+  codeState(Qt::Key_H, 22, 30);
+  const QString eaf = directory_.filePath("trial.eaf");
+  const auto exported =
+      eiha::app::exportTrialFile(page_, databasePath_, trialId_, eiha::app::TrialExportFormat::Eaf, eaf, false);
+  ASSERT_TRUE(exported.ok) << exported.message.toStdString();
+  // The file references the recorded video by its path.
+  QFile file(eaf);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(file.readAll().contains("MEDIA_DESCRIPTOR"));
+  // Remove alice's events, then import the file: they come back at the same frame times.
+  for (const auto& e : page_->coderEvents()) {
+    page_->selectEvent(e.id);
+    page_->deleteSelected();
+  }
+  ASSERT_TRUE(storedEvents().empty());
+  const auto imported = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, eaf, "alice");
+  ASSERT_TRUE(imported.ok) << imported.message.toStdString();
+  std::vector<CodedEvent> events;
+  for (const auto& e : storedEvents())
+    if (e.label == labels::kRobotPeekaboo || e.label == labels::kHumanPeekaboo) events.push_back(e);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].start_ms, frameTimes_[10]);
+  EXPECT_EQ(events[0].end_ms, frameTimes_[20]);
+  EXPECT_EQ(events[1].start_ms, frameTimes_[22]);
+  EXPECT_EQ(events[1].end_ms, frameTimes_[30]);
+  // The same file again is refused as a duplicate.
+  const auto again = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, eaf, "alice");
+  EXPECT_FALSE(again.ok);
+  EXPECT_TRUE(again.duplicate) << again.message.toStdString();
+}
+
+TEST_F(CodeMode, ImportErrorsNameTheFileAndLine) {
+  const QString csv = directory_.filePath("bad.csv");
+  QFile file(csv);
+  ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  file.write("label,start_ms,end_ms\nrobot peek-a-boo turn,100,200\nhuman peek-a-boo turn,soon,300\n");
+  file.close();
+  const auto outcome = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, csv, "alice");
+  EXPECT_FALSE(outcome.ok);
+  EXPECT_TRUE(outcome.message.contains("bad.csv") && outcome.message.contains("line 3")) << outcome.message.toStdString();
+  EXPECT_TRUE(storedEvents().empty());  // nothing of a bad file is imported
 }
