@@ -12,9 +12,9 @@
 namespace eiha::widgets {
 
 namespace {
-constexpr int kLabelWidth = 118;    // px
-constexpr int kAxisHeight = 18;     // px
-constexpr int kRowHeight = 24;      // px, a track of blocks or points
+constexpr int kLabelWidth = 118;     // px
+constexpr int kAxisHeight = 18;      // px
+constexpr int kRowHeight = 24;       // px, a track of blocks or points
 constexpr int kCurveRowHeight = 44;  // px, a track with curves
 constexpr int kLaneHeight = 17;      // px, one lane of a track with overlapping items
 constexpr double kEdgeGrab_px = 5.0;
@@ -311,7 +311,8 @@ void CodingTimeline::mouseMoveEvent(QMouseEvent* event) {
   if (drag_->background) {
     const double ms_per_px = static_cast<double>(viewEnd_ms_ - viewStart_ms_) / plotArea().width();
     const int64_t span = viewEnd_ms_ - viewStart_ms_;
-    viewStart_ms_ = drag_->pressViewStart_ms - static_cast<int64_t>(std::llround((pos.x() - drag_->pressX) * ms_per_px));
+    viewStart_ms_ =
+        drag_->pressViewStart_ms - static_cast<int64_t>(std::llround((pos.x() - drag_->pressX) * ms_per_px));
     viewEnd_ms_ = viewStart_ms_ + span;
     clampView();
     update();
@@ -339,7 +340,8 @@ void CodingTimeline::mouseReleaseEvent(QMouseEvent* event) {
   const Drag drag = *drag_;
   drag_.reset();
   if (!drag.moved) {
-    if (event->position().x() >= kLabelWidth) emit playheadRequested(std::clamp<int64_t>(timeAt(event->position().x()), 0, duration_ms_));
+    if (event->position().x() >= kLabelWidth)
+      emit playheadRequested(std::clamp<int64_t>(timeAt(event->position().x()), 0, duration_ms_));
   } else if (!drag.background && drag.hit.item >= 0) {
     const Track& track = tracks_[static_cast<size_t>(drag.hit.track)];
     const Item& item = track.items[static_cast<size_t>(drag.hit.item)];
@@ -375,8 +377,10 @@ void CodingTimeline::paintTrack(QPainter& painter, int index, const QRectF& row)
     for (const auto& [t, v] : curve.samples) {
       if (t < viewStart_ms_ - 1000 || t > viewEnd_ms_ + 1000) continue;
       const QPointF p(xOf(t), lane.bottom() - 2 - std::clamp(v, 0.0, 1.0) * (lane.height() - 4));
-      if (!started) path.moveTo(p), started = true;
-      else path.lineTo(p);
+      if (!started)
+        path.moveTo(p), started = true;
+      else
+        path.lineTo(p);
     }
     painter.setPen(QPen(curve.colour, 1.3));
     painter.drawPath(path);
@@ -385,8 +389,8 @@ void CodingTimeline::paintTrack(QPainter& painter, int index, const QRectF& row)
   for (size_t n = 0; n < track.items.size(); ++n) {
     Item item = track.items[n];
     const QRectF band = laneRect(track, n, lane.adjusted(0, 3, 0, -3));
-    const bool dragged = drag_ && !drag_->background && drag_->hit.track == index &&
-                         drag_->hit.item >= 0 && track.items[static_cast<size_t>(drag_->hit.item)].id == item.id;
+    const bool dragged = drag_ && !drag_->background && drag_->hit.track == index && drag_->hit.item >= 0 &&
+                         track.items[static_cast<size_t>(drag_->hit.item)].id == item.id;
     if (dragged) item.start_ms = drag_->start_ms, item.end_ms = drag_->end_ms;
     if (item.end_ms < viewStart_ms_ || item.start_ms > viewEnd_ms_) continue;
     const bool isSelected = selected && selectedItem_ && *selectedItem_ == item.id;
@@ -424,8 +428,8 @@ void CodingTimeline::paintTrack(QPainter& painter, int index, const QRectF& row)
     const double x0 = xOf(std::min(*openStart_ms_, playhead_ms_));
     const double x1 = xOf(std::max(*openStart_ms_, playhead_ms_));
     const QRectF box(x0, lane.top() + 3, std::max(1.5, x1 - x0), lane.height() - 6);
-    painter.fillRect(box, QBrush(openColour_.isValid() ? openColour_ : palette().color(QPalette::Mid),
-                                 Qt::BDiagPattern));
+    painter.fillRect(box,
+                     QBrush(openColour_.isValid() ? openColour_ : palette().color(QPalette::Mid), Qt::BDiagPattern));
     painter.setPen(QPen(openColour_, 1.5, Qt::DashLine));
     painter.drawRect(box);
     painter.setPen(palette().color(QPalette::Text));

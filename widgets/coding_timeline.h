@@ -39,8 +39,8 @@ class CodingTimeline : public QWidget {
   };
   /// One row of the timeline.
   struct Track {
-    QString key;   ///< stable identity ("actions", "coder:alice", ...)
-    QString name;  ///< shown at the left
+    QString key;              ///< stable identity ("actions", "coder:alice", ...)
+    QString name;             ///< shown at the left
     std::vector<Item> items;  ///< by start time
     std::vector<Curve> curves;
     bool editable = false;  ///< edges draggable, items selectable for editing

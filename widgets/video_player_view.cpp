@@ -8,9 +8,7 @@
 
 namespace eiha::widgets {
 
-VideoPlayerView::VideoPlayerView(QWidget* parent) : ImageView(parent) {
-  setPlaceholderText(tr("no video"));
-}
+VideoPlayerView::VideoPlayerView(QWidget* parent) : ImageView(parent) { setPlaceholderText(tr("no video")); }
 
 void VideoPlayerView::setVideo(std::shared_ptr<VideoFrameSource> source, std::vector<int64_t> frameTimes_ms,
                                const QString& name, int64_t offset_ms) {
@@ -56,12 +54,11 @@ void VideoPlayerView::showTime(int64_t t_ms) {
 
 void VideoPlayerView::paintOverlay(QPainter& painter, const QTransform&) {
   if (!source_) return;
-  const QString caption =
-      shown_ ? tr("%1   %2   frame %3 / %4")
-                   .arg(name_, formatTime_ms(frameTime(*shown_)))
-                   .arg(*shown_)
-                   .arg(frameCount() - 1)
-             : tr("%1   before the first frame").arg(name_);
+  const QString caption = shown_ ? tr("%1   %2   frame %3 / %4")
+                                       .arg(name_, formatTime_ms(frameTime(*shown_)))
+                                       .arg(*shown_)
+                                       .arg(frameCount() - 1)
+                                 : tr("%1   before the first frame").arg(name_);
   QFont font = painter.font();
   font.setBold(true);
   painter.setFont(font);

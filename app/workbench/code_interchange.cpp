@@ -80,7 +80,8 @@ InterchangeOutcome exportTrialFile(QWidget* parent, const QString& databasePath,
     if (!notes.isEmpty()) message += QStringLiteral("; ") + notes.join(QStringLiteral("; "));
     return {true, false, message};
   } catch (const std::exception& error) {
-    return {false, false, QObject::tr("Export of trial %1 to %2 failed: %3").arg(trialId).arg(path, QString::fromUtf8(error.what()))};
+    return {false, false,
+            QObject::tr("Export of trial %1 to %2 failed: %3").arg(trialId).arg(path, QString::fromUtf8(error.what()))};
   }
 }
 
@@ -89,7 +90,8 @@ InterchangeOutcome importAnnotationFile(QWidget* parent, const QString& database
   try {
     sessions::Database db;
     openStore(db, databasePath);
-    Progress progress(parent, QObject::tr("Importing %1 into trial %2...").arg(QFileInfo(path).fileName()).arg(trialId));
+    Progress progress(parent,
+                      QObject::tr("Importing %1 into trial %2...").arg(QFileInfo(path).fileName()).arg(trialId));
     sessions::ImportOptions options;
     options.replace = replace;
     options.coder = coder.toStdString();
@@ -105,10 +107,10 @@ InterchangeOutcome importAnnotationFile(QWidget* parent, const QString& database
       result = sessions::TrialCsv(db).importAnnotations(trialId, file, options);
     else
       return {false, false, QObject::tr("%1: not an ELAN (.eaf), BORIS (.boris) or CSV (.csv) file").arg(path)};
-    QString message = QObject::tr("%n coded event(s) imported from %1 into trial %2", nullptr,
-                                  static_cast<int>(result.imported))
-                          .arg(path)
-                          .arg(trialId);
+    QString message =
+        QObject::tr("%n coded event(s) imported from %1 into trial %2", nullptr, static_cast<int>(result.imported))
+            .arg(path)
+            .arg(trialId);
     if (result.replaced > 0)
       message += QObject::tr(" (%n from its earlier import replaced)", nullptr, static_cast<int>(result.replaced));
     return {true, false, message};

@@ -57,7 +57,9 @@ QWidget* column(std::initializer_list<QWidget*> top, QWidget* stretched, QLayout
 class RejectProposalCommand : public QUndoCommand {
  public:
   RejectProposalCommand(std::vector<bool>& rejected, size_t index, std::function<void()> refresh)
-      : QUndoCommand(QObject::tr("Reject proposed turn")), rejected_(rejected), index_(index),
+      : QUndoCommand(QObject::tr("Reject proposed turn")),
+        rejected_(rejected),
+        index_(index),
         refresh_(std::move(refresh)) {}
   void redo() override {
     rejected_[index_] = true;
@@ -237,12 +239,10 @@ void CodePage::buildActions() {
     for (size_t i = 0; i + 1 < tracks.size(); ++i)
       if (tracks[i].key == timeline_->selectedTrack()) return timeline_->setSelectedTrack(tracks[i + 1].key);
   });
-  bind(tr("Slower (0.25x .. 4x)"), {QKeySequence(Qt::Key_BracketLeft)}, [this] {
-    speedBox_->setCurrentIndex(std::max(0, speedBox_->currentIndex() - 1));
-  });
-  bind(tr("Faster (0.25x .. 4x)"), {QKeySequence(Qt::Key_BracketRight)}, [this] {
-    speedBox_->setCurrentIndex(std::min(speedBox_->count() - 1, speedBox_->currentIndex() + 1));
-  });
+  bind(tr("Slower (0.25x .. 4x)"), {QKeySequence(Qt::Key_BracketLeft)},
+       [this] { speedBox_->setCurrentIndex(std::max(0, speedBox_->currentIndex() - 1)); });
+  bind(tr("Faster (0.25x .. 4x)"), {QKeySequence(Qt::Key_BracketRight)},
+       [this] { speedBox_->setCurrentIndex(std::min(speedBox_->count() - 1, speedBox_->currentIndex() + 1)); });
   bind(tr("Zoom the timeline in"), {QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal)},
        [this] { timeline_->zoom(2.0, playhead_ms_); });
   bind(tr("Zoom the timeline out"), {QKeySequence(Qt::Key_Minus)}, [this] { timeline_->zoom(0.5, playhead_ms_); });
@@ -284,7 +284,8 @@ void CodePage::buildActions() {
   }
   fixedBindings_.push_back({QKeySequence(Qt::CTRL | Qt::Key_Z).toString(QKeySequence::NativeText), tr("Undo")});
   fixedBindings_.push_back({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z).toString(QKeySequence::NativeText) +
-                                QStringLiteral(", ") + QKeySequence(Qt::CTRL | Qt::Key_Y).toString(QKeySequence::NativeText),
+                                QStringLiteral(", ") +
+                                QKeySequence(Qt::CTRL | Qt::Key_Y).toString(QKeySequence::NativeText),
                             tr("Redo")});
   fixedBindings_.push_back({tr("Click on the timeline"), tr("Move the playhead")});
   fixedBindings_.push_back({tr("Drag an edge"), tr("Move the start or end of a coded event (snaps to frames)")});
@@ -308,8 +309,7 @@ void CodePage::rebuildCodeActions() {
   for (const sessions::Code& c : scheme_) {
     legend << QStringLiteral("<span style='background:%1'>&nbsp;&nbsp;&nbsp;</span> <b>%2</b> %3%4")
                   .arg(q(c.colour), c.key.empty() ? QStringLiteral("-") : q(c.key).toHtmlEscaped(),
-                       q(c.name).toHtmlEscaped(),
-                       c.kind == sessions::CodeKind::Point ? tr(" (point)") : QString());
+                       q(c.name).toHtmlEscaped(), c.kind == sessions::CodeKind::Point ? tr(" (point)") : QString());
     if (c.key.empty()) continue;
     auto* action = new QAction(q(c.name), this);
     action->setShortcut(QKeySequence(q(c.key)));
@@ -376,8 +376,8 @@ bool CodePage::openTrial(const QString& databasePath, qint64 trialId) {
       const QString path = q(session_->store().absoluteVideoPath(link));
       auto source = std::make_shared<CodeVideoSource>(path.toStdString());
       externalLink_ = link;
-      externalView_->setVideo(source, externalFrameTimes(*source), link.label.empty() ? QFileInfo(path).fileName() : q(link.label),
-                              link.offset_ms);
+      externalView_->setVideo(source, externalFrameTimes(*source),
+                              link.label.empty() ? QFileInfo(path).fileName() : q(link.label), link.offset_ms);
     } catch (const std::exception& error) {
       externalView_->setPlaceholderText(QString::fromUtf8(error.what()));
     }
@@ -731,7 +731,8 @@ void CodePage::refreshTracks() {
   for (const auto& b : blocks.actions) {
     const auto start = static_cast<int64_t>(std::llround(b.start_s * 1000));
     const auto end = b.end_s ? static_cast<int64_t>(std::llround(*b.end_s * 1000)) : trial_->duration_ms;
-    actions.items.push_back({start, start, std::max(end, start + 1), b.name, widgets::ActionPalette::actionColour(b.action)});
+    actions.items.push_back(
+        {start, start, std::max(end, start + 1), b.name, widgets::ActionPalette::actionColour(b.action)});
   }
   tracks.push_back(std::move(actions));
   Track face{QStringLiteral("face"), tr("face lost"), {}, {}, false};
@@ -744,13 +745,15 @@ void CodePage::refreshTracks() {
   Track beats{QStringLiteral("beats"), tr("beats"), {}, {}, false};
   for (const auto& [t, velocity] : blocks.humanBeats_s) {
     const auto ms = static_cast<int64_t>(std::llround(t * 1000));
-    beats.items.push_back({ms, ms, ms, tr("beat %1").arg(velocity, 0, 'f', 2), widgets::ActionPalette::behaviourColour(1)});
+    beats.items.push_back(
+        {ms, ms, ms, tr("beat %1").arg(velocity, 0, 'f', 2), widgets::ActionPalette::behaviourColour(1)});
   }
   for (double t : blocks.robotHits_s) {
     const auto ms = static_cast<int64_t>(std::llround(t * 1000));
     beats.items.push_back({ms, ms, ms, tr("robot hit"), QColor(0x55, 0x55, 0x55)});
   }
-  std::sort(beats.items.begin(), beats.items.end(), [](const Item& a, const Item& b) { return a.start_ms < b.start_ms; });
+  std::sort(beats.items.begin(), beats.items.end(),
+            [](const Item& a, const Item& b) { return a.start_ms < b.start_ms; });
   tracks.push_back(std::move(beats));
   Track scores{QStringLiteral("scores"), tr("gaze, scores"), {}, {}, false};
   widgets::CodingTimeline::Curve attention{tr("gaze on robot"), QColor(0x2c, 0x7f, 0xb8), {}};
@@ -820,8 +823,8 @@ void CodePage::refreshTracks() {
         const core::CodedTurn& t = analysis.robotEvents[index];
         QColor faded = colour;
         faded.setAlpha(90);
-        criterion.items.push_back({-1 - static_cast<int64_t>(index), t.start_ms, std::max(t.end_ms, t.start_ms + 1),
-                                   tr("run"), faded});
+        criterion.items.push_back(
+            {-1 - static_cast<int64_t>(index), t.start_ms, std::max(t.end_ms, t.start_ms + 1), tr("run"), faded});
       }
       if (outcome.learned && outcome.learned_ms) {
         criterion.items.push_back({-1000 - b, *outcome.learned_ms, *outcome.learned_ms,
@@ -855,7 +858,8 @@ void CodePage::refreshTracks() {
   } else if (!me.empty()) {
     timeline_->setSelectedTrack(coderTrackKey());
   }
-  if (openCode_) timeline_->setOpenEvent(coderTrackKey(), openStart_ms_, *openCode_, colourOf(openCode_->toStdString()));
+  if (openCode_)
+    timeline_->setOpenEvent(coderTrackKey(), openStart_ms_, *openCode_, colourOf(openCode_->toStdString()));
   criterion_->setText(summary.join(QStringLiteral("   \u00b7   ")));
 }
 

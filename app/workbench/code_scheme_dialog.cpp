@@ -58,10 +58,10 @@ CodeSchemeDialog::CodeSchemeDialog(const std::vector<sessions::Code>& codes, con
   rowButtons->addWidget(remove);
   rowButtons->addStretch(1);
   auto* layout = new QVBoxLayout(this);
-  layout->addWidget(new QLabel(
-      tr("A state code's key starts and stops it at the playhead; a point code's key codes an instant. "
-         "Double-click a colour to change it."),
-      this));
+  layout->addWidget(
+      new QLabel(tr("A state code's key starts and stops it at the playhead; a point code's key codes an instant. "
+                    "Double-click a colour to change it."),
+                 this));
   layout->addWidget(table_, 1);
   layout->addLayout(rowButtons);
   layout->addWidget(problem_);

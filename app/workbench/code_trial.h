@@ -20,8 +20,8 @@ namespace eiha::app {
 struct CodeTrial {
   /// One recorded video of the trial.
   struct Video {
-    std::string kind;  ///< robot_camera, scene_camera
-    QString path;      ///< absolute
+    std::string kind;                    ///< robot_camera, scene_camera
+    QString path;                        ///< absolute
     std::vector<int64_t> frameTimes_ms;  ///< media_frame: session time of each frame, by index
   };
   /// One step's scores (0..1), for the score curves.
@@ -37,7 +37,7 @@ struct CodeTrial {
   std::vector<Video> videos;
   std::vector<sessions::VideoLink> links;
   std::vector<core::ProposedTurn> proposals;
-  QString proposalError;  ///< why no turns could be proposed (an unreadable log), empty if fine
+  QString proposalError;    ///< why no turns could be proposed (an unreadable log), empty if fine
   int64_t duration_ms = 0;  ///< the last frame, event or video frame
 
   const Video* video(const std::string& kind) const;

@@ -86,9 +86,9 @@ std::vector<widgets::ActionTimeline::LearnedMarker> learnedMarkers(const core::T
   for (int b = 0; b < core::kBehaviourCount; ++b) {
     const auto& outcome = analysis.outcomes[static_cast<size_t>(b)];
     if (outcome.learned && outcome.learned_ms)
-      markers.push_back({*outcome.learned_ms / 1000.0, b,
-                         QCoreApplication::translate("TrialEventView", "%1 learned")
-                             .arg(gameName(static_cast<core::Behaviour>(b)))});
+      markers.push_back(
+          {*outcome.learned_ms / 1000.0, b,
+           QCoreApplication::translate("TrialEventView", "%1 learned").arg(gameName(static_cast<core::Behaviour>(b)))});
   }
   return markers;
 }

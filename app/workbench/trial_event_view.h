@@ -46,7 +46,7 @@ inline TrialEventView viewOfEvent(const core::TrialEvent& event) {
 struct TrialEventBlocks {
   std::vector<widgets::ActionTimeline::ActionBlock> actions;  ///< the last may be open
   std::vector<double> robotHits_s;
-  std::vector<std::pair<double, double>> humanBeats_s;  ///< (t_s, velocity): partner and real drum
+  std::vector<std::pair<double, double>> humanBeats_s;               ///< (t_s, velocity): partner and real drum
   std::vector<std::pair<double, std::optional<double>>> faceLost_s;  ///< (lost, found) intervals
 };
 TrialEventBlocks blocksOfEvents(const std::vector<core::TrialEvent>& events);

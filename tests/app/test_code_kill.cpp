@@ -56,7 +56,8 @@ TEST(CodeChild, Codes) {
   const char* db = std::getenv(kDbVariable);
   if (!db) GTEST_SKIP() << "runs only as the child of the kill test";
   QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromLocal8Bit(std::getenv(kSettingsVariable)));
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                     QString::fromLocal8Bit(std::getenv(kSettingsVariable)));
   QCoreApplication::setOrganizationName(QStringLiteral("eiha-test-code-child"));
   const int64_t trialId = std::atoll(std::getenv(kTrialVariable));
   const std::vector<int64_t> frames = robotFrameTimes(db, trialId);

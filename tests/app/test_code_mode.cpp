@@ -116,7 +116,8 @@ int maxDifference(const QImage& shown, const cv::Mat& rgb) {
 }  // namespace
 
 TEST_F(CodeMode, FrameKeysShowTheFramesOpenCvDecodes) {
-  const std::vector<cv::Mat> decoded = decodeAll(eiha::app::testing::recordedVideoPath(databasePath_, trialId_, "robot_camera"));
+  const std::vector<cv::Mat> decoded =
+      decodeAll(eiha::app::testing::recordedVideoPath(databasePath_, trialId_, "robot_camera"));
   ASSERT_EQ(decoded.size(), frameTimes_.size());
   auto* view = page_->player(CodePage::VideoLayout::RobotCamera);
   EXPECT_EQ(page_->playhead(), frameTimes_[0]);
@@ -130,7 +131,8 @@ TEST_F(CodeMode, FrameKeysShowTheFramesOpenCvDecodes) {
   }
   // Shift+Right: one second on, then the last frame captured by then.
   const int64_t target = frameTimes_[12] + 1000;
-  const auto expected = size_t(std::upper_bound(frameTimes_.begin(), frameTimes_.end(), target) - frameTimes_.begin()) - 1;
+  const auto expected =
+      size_t(std::upper_bound(frameTimes_.begin(), frameTimes_.end(), target) - frameTimes_.begin()) - 1;
   key(Qt::Key_Right, Qt::ShiftModifier);
   ASSERT_EQ(view->shownFrame(), int64_t(expected));
   EXPECT_EQ(page_->playhead(), frameTimes_[expected]);
@@ -142,7 +144,9 @@ TEST_F(CodeMode, FrameKeysShowTheFramesOpenCvDecodes) {
   ASSERT_EQ(view->shownFrame(), 299);
   EXPECT_EQ(maxDifference(view->image(), decoded[299]), 0);
   key(Qt::Key_Left, Qt::ShiftModifier);
-  const auto back = size_t(std::upper_bound(frameTimes_.begin(), frameTimes_.end(), frameTimes_[299] - 1000) - frameTimes_.begin()) - 1;
+  const auto back =
+      size_t(std::upper_bound(frameTimes_.begin(), frameTimes_.end(), frameTimes_[299] - 1000) - frameTimes_.begin()) -
+      1;
   ASSERT_EQ(view->shownFrame(), int64_t(back));
   EXPECT_EQ(maxDifference(view->image(), decoded[back]), 0);
 }
@@ -317,8 +321,8 @@ TEST_F(CodeMode, KeyboardShortcutsListEveryCodeKey) {
   auto has = [&](const QString& keys) {
     return std::any_of(bindings.begin(), bindings.end(), [&](const auto& b) { return b.keys == keys; });
   };
-  for (const QString& k : {"Space", "Left", "Right", "Shift+Left", "Shift+Right", "Del", "Esc", "Ctrl+Z", "R", "H",
-                           "D", "B", "O", "N"})
+  for (const QString& k :
+       {"Space", "Left", "Right", "Shift+Left", "Shift+Right", "Del", "Esc", "Ctrl+Z", "R", "H", "D", "B", "O", "N"})
     EXPECT_TRUE(has(k)) << k.toStdString();
 }
 
@@ -408,6 +412,7 @@ TEST_F(CodeMode, ImportErrorsNameTheFileAndLine) {
   file.close();
   const auto outcome = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, csv, "alice");
   EXPECT_FALSE(outcome.ok);
-  EXPECT_TRUE(outcome.message.contains("bad.csv") && outcome.message.contains("line 3")) << outcome.message.toStdString();
+  EXPECT_TRUE(outcome.message.contains("bad.csv") && outcome.message.contains("line 3"))
+      << outcome.message.toStdString();
   EXPECT_TRUE(storedEvents().empty());  // nothing of a bad file is imported
 }
