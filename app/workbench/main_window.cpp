@@ -3,6 +3,8 @@
 #include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QMessageBox>
 #include <QLabel>
 #include <QMenuBar>
 #include <QSplitter>
@@ -10,6 +12,9 @@
 #include <QTabWidget>
 
 #include "app/version.h"
+#include "app/workbench/code_interchange.h"
+#include "app/workbench/code_page.h"
+#include "app/workbench/code_shortcuts_dialog.h"
 #include "app/workbench/explore_page.h"
 #include "app/workbench/live_trial_controller.h"
 #include "app/workbench/results_page.h"
@@ -37,12 +42,6 @@ const char* modeKey(MainWindow::Mode mode) {
   return "run";
 }
 
-QLabel* placeholder(const QString& text, QWidget* parent) {
-  auto* label = new QLabel(text, parent);
-  label->setAlignment(Qt::AlignCenter);
-  label->setEnabled(false);
-  return label;
-}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -59,7 +58,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   explore_ = new ExplorePage(modes_);
   modes_->addTab(run_, tr("Run"));
   modes_->addTab(explore_, tr("Explore"));
-  modes_->addTab(placeholder(tr("Code mode: video coding of turns (planned)"), modes_), tr("Code"));
+  code_ = new CodePage(modes_);
+  modes_->addTab(code_, tr("Code"));
   results_ = new ResultsPage(modes_);
   modes_->addTab(results_, tr("Results"));
   // The Results mode shows the study the trials are recorded to, re-read each time it is opened.
@@ -86,15 +86,25 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addAction(action);
     speedMenu->addAction(action);
   }
+  addInterchangeMenus(trialMenu);
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto* runMode =
       viewMenu->addAction(tr("&Run mode"), QKeySequence(Qt::CTRL | Qt::Key_F1), this, [this] { setMode(Mode::Run); });
   auto* exploreMode = viewMenu->addAction(tr("&Explore mode"), QKeySequence(Qt::CTRL | Qt::Key_F2), this,
                                           [this] { setMode(Mode::Explore); });
+  auto* codeMode =
+      viewMenu->addAction(tr("&Code mode"), QKeySequence(Qt::CTRL | Qt::Key_F3), this, [this] { setMode(Mode::Code); });
+  auto* resultsMode = viewMenu->addAction(tr("Re&sults mode"), QKeySequence(Qt::CTRL | Qt::Key_F4), this,
+                                          [this] { setMode(Mode::Results); });
   (void)runMode;
   (void)exploreMode;
+  (void)codeMode;
+  (void)resultsMode;
   viewMenu->addSeparator();
   for (QDockWidget* dock : run_->docks()) viewMenu->addAction(dock->toggleViewAction());
+  QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
+  helpMenu->addAction(tr("&Keyboard shortcuts"), QKeySequence(Qt::CTRL | Qt::Key_Slash), this,
+                      &MainWindow::showKeyboardShortcuts);
 
   connect(controller_, &LiveTrialController::trialStarted, this, [this](qint64 id) {
     lastFailure_.clear();
@@ -119,6 +129,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             lastFailure_.clear();
             explore_->browser()->refresh(run_->setup()->databasePath());
             explore_->browser()->select(id);
+            code_->browser()->refresh(run_->setup()->databasePath());
           });
   connect(controller_, &LiveTrialController::trialFailed, this, [this](const QString& message) {
     lastFailure_ = message;
@@ -136,6 +147,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   for (Mode m : {Mode::Run, Mode::Explore, Mode::Code, Mode::Results})
     if (savedMode == QLatin1String(modeKey(m))) setMode(m);
   explore_->browser()->refresh(run_->setup()->databasePath());
+  code_->browser()->refresh(run_->setup()->databasePath());
   statusBar()->showMessage(tr("Ready"));
 }
 
@@ -144,6 +156,74 @@ MainWindow::~MainWindow() = default;
 void MainWindow::setMode(Mode mode) { modes_->setCurrentIndex(static_cast<int>(mode)); }
 
 MainWindow::Mode MainWindow::mode() const { return static_cast<Mode>(modes_->currentIndex()); }
+
+qint64 MainWindow::interchangeTrial() const {
+  if (code_->trialId() != 0) return code_->trialId();
+  return explore_->data() ? explore_->data()->trial.id : 0;
+}
+
+void MainWindow::addInterchangeMenus(QMenu* trialMenu) {
+  trialMenu->addSeparator();
+  QMenu* exportMenu = trialMenu->addMenu(tr("&Export"));
+  struct Entry {
+    QString text;
+    TrialExportFormat format;
+    bool withMedia;
+    QString filter;
+  };
+  const Entry entries[] = {
+      {tr("ELAN (.eaf)..."), TrialExportFormat::Eaf, false, tr("ELAN (*.eaf)")},
+      {tr("ELAN (.eaf) with media..."), TrialExportFormat::Eaf, true, tr("ELAN (*.eaf)")},
+      {tr("BORIS (.boris)..."), TrialExportFormat::Boris, false, tr("BORIS (*.boris)")},
+      {tr("BORIS (.boris) with media..."), TrialExportFormat::Boris, true, tr("BORIS (*.boris)")},
+      {tr("Coded events (CSV)..."), TrialExportFormat::AnnotationsCsv, false, tr("CSV (*.csv)")},
+      {tr("Logged events (CSV)..."), TrialExportFormat::EventsCsv, false, tr("CSV (*.csv)")},
+      {tr("Frames (CSV)..."), TrialExportFormat::FramesCsv, false, tr("CSV (*.csv)")},
+  };
+  for (const Entry& entry : entries)
+    exportMenu->addAction(entry.text, this, [this, entry] {
+      const qint64 trial = interchangeTrial();
+      if (trial == 0) {
+        statusBar()->showMessage(tr("Open a trial in Code or Explore mode to export it."));
+        return;
+      }
+      const QString path = QFileDialog::getSaveFileName(this, tr("Export trial %1").arg(trial), QString(), entry.filter);
+      if (path.isEmpty()) return;
+      const InterchangeOutcome outcome =
+          exportTrialFile(this, run_->setup()->databasePath(), trial, entry.format, path, entry.withMedia);
+      statusBar()->showMessage(outcome.message);
+      if (!outcome.ok) QMessageBox::warning(this, tr("Export"), outcome.message);
+    });
+  trialMenu->addAction(tr("&Import annotations..."), this, [this] {
+    const qint64 trial = interchangeTrial();
+    if (trial == 0) {
+      statusBar()->showMessage(tr("Open a trial in Code or Explore mode to import annotations into it."));
+      return;
+    }
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import annotations into trial %1").arg(trial), QString(),
+                                                      tr("Annotations (*.eaf *.boris *.csv)"));
+    if (path.isEmpty()) return;
+    const QString database = run_->setup()->databasePath();
+    InterchangeOutcome outcome = importAnnotationFile(this, database, trial, path, code_->coder());
+    if (outcome.duplicate &&
+        QMessageBox::question(this, tr("Import"), outcome.message + tr("\n\nReplace what that import brought?")) ==
+            QMessageBox::Yes)
+      outcome = importAnnotationFile(this, database, trial, path, code_->coder(), true);
+    statusBar()->showMessage(outcome.message);
+    if (!outcome.ok) QMessageBox::warning(this, tr("Import"), outcome.message);
+    if (outcome.ok && code_->trialId() == trial) code_->openTrial(database, trial);
+  });
+}
+
+void MainWindow::showKeyboardShortcuts() {
+  std::vector<CodeKeyBinding> windowKeys;
+  for (QMenu* menu : menuBar()->findChildren<QMenu*>())
+    for (QAction* action : menu->actions())
+      if (!action->shortcut().isEmpty())
+        windowKeys.push_back({action->shortcut().toString(QKeySequence::NativeText), action->text().remove(QLatin1Char('&'))});
+  KeyboardShortcutsDialog dialog(windowKeys, code_->keyBindings(), this);
+  dialog.exec();
+}
 
 void MainWindow::saveSettings() const {
   WorkbenchSettings::setValue(WorkbenchSettings::WindowGeometry, saveGeometry());

@@ -2,6 +2,7 @@
 
 #include <QMainWindow>
 
+class QMenu;
 class QTabWidget;
 
 namespace eiha::widgets {
@@ -10,13 +11,14 @@ class DeviceStatusStrip;
 
 namespace eiha::app {
 
+class CodePage;
 class ExplorePage;
 class LiveTrialController;
 class ResultsPage;
 class RunPage;
 
 /// The workbench's main window: a thin shell that assembles the modes (Run,
-/// Explore, Results; Code is a placeholder for later), the status bar
+/// Explore, Code, Results), the status bar
 /// and the window-wide shortcuts, and restores the window layout and last
 /// choices from the settings. GUI thread only.
 class MainWindow : public QMainWindow {
@@ -31,6 +33,11 @@ class MainWindow : public QMainWindow {
   Mode mode() const;
   RunPage* runPage() const { return run_; }
   ExplorePage* explorePage() const { return explore_; }
+  CodePage* codePage() const { return code_; }
+  /// Help > Keyboard shortcuts (modal).
+  void showKeyboardShortcuts();
+  /// The trial Trial > Export and Import work on: the one open in Code mode, else in Explore (0 = none).
+  qint64 interchangeTrial() const;
   ResultsPage* resultsPage() const { return results_; }
   LiveTrialController* trialController() const { return controller_; }
   widgets::DeviceStatusStrip* statusStrip() const { return statusStrip_; }
@@ -41,9 +48,13 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  void addInterchangeMenus(QMenu* trialMenu);
+
+ private:
   QTabWidget* modes_;
   RunPage* run_;
   ExplorePage* explore_;
+  CodePage* code_;
   ResultsPage* results_;
   widgets::DeviceStatusStrip* statusStrip_;
   LiveTrialController* controller_;
