@@ -19,7 +19,8 @@ namespace {
 const char* kUsage =
     "Usage: eiha experiment [--conditions stm,truncated,none] [--trials N] [--minutes 10] [--seed S]\n"
     "                       [--jobs J] [--perception truth|real] [--partner teacher|naive] [--robot icub|fast]\n"
-    "                       [--db FILE] [--csv FILE] [--samples 1000] [--diagnostics DIR]";
+    "                       [--db FILE] [--csv FILE] [--samples 1000] [--diagnostics DIR]\n"
+    "                       [--shard I/N]";
 
 void drawProgress(int done, int total) {
   const int width = 30, filled = total ? done * width / total : width;
@@ -35,6 +36,7 @@ int experimentCommand(const std::vector<std::string>& args) {
   options.value("samples", "permutation-test samples", "1000")
       .value("db", "record every trial into this study database (SQLite)")
       .value("csv", "write one row per trial to this CSV file")
+      .value("shard", "run only part I of N of the trial list (same seeds as the whole run); merge with eiha merge")
       .value("diagnostics",
              "write the log measurements (diagnostics_trials.csv, diagnostics_conditions.csv, "
              "diagnostics.txt) into this directory");
@@ -46,8 +48,16 @@ int experimentCommand(const std::vector<std::string>& args) {
   config.dbPath = options.optional("db").value_or("");
   const std::optional<std::string> diagnosticsDir = options.optional("diagnostics");
   config.diagnostics = diagnosticsDir.has_value();
+  if (const auto shard = options.optional("shard")) {
+    try {
+      config.shard = eiha::app::TrialShard::parse(*shard);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--shard: ") + e.what());
+    }
+  }
   config.progress = drawProgress;
-  drawProgress(0, config.trials * static_cast<int>(config.conditions.size()));
+  const size_t all = static_cast<size_t>(config.trials) * config.conditions.size();
+  drawProgress(0, static_cast<int>(config.shard.end(all) - config.shard.begin(all)));
 
   const eiha::app::ExperimentResults results = eiha::app::runExperiment(config);
   std::cout << eiha::app::formatExperimentTables(results, samples, config.seed);

@@ -62,6 +62,7 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
   ExperimentResults results;
   results.config = config;
   std::vector<SimulatedTrialConfig> configs;
+  std::vector<int> indices;  // of each trial within its condition
   for (const std::string& condition : config.conditions) {
     for (int i = 0; i < config.trials; ++i) {
       SimulatedTrialConfig c = trialConfigFor(condition, eiha::core::deriveSeed(config.seed, static_cast<uint64_t>(i)),
@@ -70,8 +71,14 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
       c.robotProfile = config.robotProfile;
       c.condition = condition;
       configs.push_back(std::move(c));
+      indices.push_back(i);
     }
   }
+  const size_t first = config.shard.begin(configs.size()), last = config.shard.end(configs.size());
+  configs = std::vector<SimulatedTrialConfig>(configs.begin() + static_cast<std::ptrdiff_t>(first),
+                                              configs.begin() + static_cast<std::ptrdiff_t>(last));
+  indices = std::vector<int>(indices.begin() + static_cast<std::ptrdiff_t>(first),
+                             indices.begin() + static_cast<std::ptrdiff_t>(last));
   results.trials.resize(configs.size());
   std::atomic<size_t> next{0};
   std::mutex progressMutex;
@@ -84,7 +91,7 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
         std::vector<TrialObserver*> observers;
         if (config.diagnostics) observers.push_back(&diagnostics);
         TrialResult r = runTrial(configs[i], config.dbPath, observers);
-        r.trial = static_cast<int>(i % static_cast<size_t>(config.trials));
+        r.trial = indices[i];
         if (config.diagnostics && diagnostics.result()) {
           r.diagnostics = diagnostics.result();
           r.diagnostics->trial = r.trial;

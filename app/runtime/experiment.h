@@ -8,6 +8,7 @@
 
 #include "app/runtime/diagnostics.h"
 #include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_shard.h"
 #include "core/analysis/turn_analysis.h"
 
 namespace eiha::app {
@@ -23,6 +24,8 @@ struct ExperimentConfig {
   std::string dbPath;                                 ///< record every trial into this study database ("" = none)
   eiha::devices::SimulatedPartnerConfig partner;  ///< the same for every condition (teacher by default)
   std::string robotProfile = "icub";               ///< robot timing profile (SimulatedTrialConfig)
+  /// Run only this part of the condition-major trial list (same seeds as the whole run).
+  TrialShard shard;
   /// Attach a DiagnosticsObserver to every trial (TrialResult::diagnostics).
   bool diagnostics = false;
   /// Called after each trial with (done, total), from the worker thread that finished it, serialised.
@@ -46,7 +49,7 @@ struct TrialResult {
   std::optional<TrialDiagnostics> diagnostics;
 };
 
-/// All trials, condition-major in the order of ExperimentConfig::conditions.
+/// All trials (of the shard), condition-major in the order of ExperimentConfig::conditions.
 struct ExperimentResults {
   ExperimentConfig config;
   std::vector<TrialResult> trials;
