@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace eiha::app {
+
+/// An experiment submitted to Slurm: a job array of one `eiha experiment
+/// --shard I/N` per task, each into its own database, and a merge job that
+/// runs once every task has succeeded (afterok) and merges the shards into the
+/// experiment's --db.
+struct SlurmSubmission {
+  std::string eiha;                       ///< absolute path of the eiha binary the jobs run
+  std::vector<std::string> experimentArgs;  ///< after `eiha`: "experiment" and its options, including --db OUT
+  int shards = 4;                         ///< array tasks
+  int arrayLimit = 0;                     ///< at most this many tasks at once (0 = no limit)
+  std::string directory;                  ///< job scripts, shard databases, logs and jobs.txt go here
+  std::vector<std::string> sbatchOptions;  ///< passed to both sbatch calls (e.g. --partition=short)
+};
+
+/// The job ids sbatch gave.
+struct SubmittedJobs {
+  std::string arrayJob;
+  std::string mergeJob;
+};
+
+/// The shard job array script (bash, #SBATCH lines, one shard per task).
+std::string shardArrayScript(const SlurmSubmission& submission);
+/// The merge job script.
+std::string mergeScript(const SlurmSubmission& submission);
+/// The --db value of the experiment arguments; throws std::runtime_error when there is none.
+std::string mergedDatabaseOf(const std::vector<std::string>& experimentArgs);
+
+/// Writes both scripts into the directory, submits them with sbatch (the merge
+/// with --dependency=afterok:<array>) and records the ids in `<directory>/jobs.txt`.
+/// Throws std::runtime_error with sbatch's message when a submission fails.
+SubmittedJobs submitToSlurm(const SlurmSubmission& submission);
+
+/// The state of each job of jobs.txt in `directory` (or of the given ids), one
+/// line per job or array task ("<id> <STATE>"), from squeue for jobs still
+/// queued or running and scontrol (or sacct) for finished ones.
+std::string slurmStatus(const std::vector<std::string>& jobIds);
+/// The ids recorded in `<directory>/jobs.txt`; throws std::runtime_error naming the file when missing.
+std::vector<std::string> recordedJobs(const std::string& directory);
+
+}  // namespace eiha::app
