@@ -191,7 +191,11 @@ MergeReport mergeStudy(Database& out, const std::string& inputPath) {
   if (input.canonicalFilePath() == QFileInfo(QString::fromStdString(out.path())).canonicalFilePath())
     throw std::runtime_error(inputPath + " is the output database itself");
   QSqlDatabase& db = out.connection();
-  run(db, "ATTACH DATABASE ? AS src", {input.absoluteFilePath()}, "opening the input");
+  try {
+    run(db, "ATTACH DATABASE ? AS src", {input.absoluteFilePath()}, "opening the input");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(inputPath + ": " + e.what());
+  }
   struct Detach {
     QSqlDatabase& db;
     ~Detach() { QSqlQuery(db).exec("DETACH DATABASE src"); }
