@@ -20,7 +20,8 @@ namespace {
 const char* kUsage =
     "Usage: eiha experiment [--conditions stm,truncated,none] [--trials N] [--minutes 10] [--seed S]\n"
     "                       [--jobs J] [--perception truth|real] [--partner teacher|naive] [--robot icub|fast]\n"
-    "                       [--db FILE] [--csv FILE] [--samples 1000] [--diagnostics DIR]";
+    "                       [--db FILE] [--csv FILE] [--samples 1000] [--diagnostics DIR]\n"
+    "                       [--shard I/N]";
 
 int experimentCommand(const std::vector<std::string>& args) {
   Options options;
@@ -28,6 +29,7 @@ int experimentCommand(const std::vector<std::string>& args) {
   options.value("samples", "permutation-test samples", "1000")
       .value("db", "record every trial into this study database (SQLite)")
       .value("csv", "write one row per trial to this CSV file")
+      .value("shard", "run only part I of N of the trial list (same seeds as the whole run); merge with eiha merge")
       .value("diagnostics",
              "write the log measurements (diagnostics_trials.csv, diagnostics_conditions.csv, "
              "diagnostics.txt) into this directory");
@@ -39,10 +41,18 @@ int experimentCommand(const std::vector<std::string>& args) {
   config.dbPath = options.optional("db").value_or("");
   const std::optional<std::string> diagnosticsDir = options.optional("diagnostics");
   config.diagnostics = diagnosticsDir.has_value();
+  if (const auto shard = options.optional("shard")) {
+    try {
+      config.shard = eiha::app::TrialShard::parse(*shard);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--shard: ") + e.what());
+    }
+  }
   // A bar redrawn in place on a terminal; plain lines into a pipe or log file.
   eiha::app::TrialProgress progress(std::cerr, eiha::app::TrialProgress::stderrIsTerminal());
   config.progress = [&progress](int done, int total) { progress(done, total); };
-  progress(0, config.trials * static_cast<int>(config.conditions.size()));
+  const size_t all = static_cast<size_t>(config.trials) * config.conditions.size();
+  progress(0, static_cast<int>(config.shard.end(all) - config.shard.begin(all)));
 
   const eiha::app::ExperimentResults results = eiha::app::runExperiment(config);
   std::cout << eiha::app::formatExperimentTables(results, samples, config.seed);
