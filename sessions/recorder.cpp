@@ -120,8 +120,16 @@ void Recorder::closeDropRunLocked() {
 void Recorder::step(const core::AgentSnapshot& snapshot) { enqueue(StepItem{snapshot}); }
 void Recorder::event(const core::TrialEvent& event) { enqueue(EventItem{event}); }
 void Recorder::videoFrame(const std::string& kind, int64_t t_ms, VideoImage image) {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   if (stopping_) return;
+  if (pendingVideo_ >= options_.maxPendingVideoFrames &&
+      options_.videoBackPressure == Options::VideoBackPressure::WaitForWriter) {
+    videoWaiting_ = true;
+    wake_.notify_all();
+    done_.wait(lock, [&] { return pendingVideo_ < options_.maxPendingVideoFrames || stopping_ || failure_; });
+    videoWaiting_ = false;
+    if (stopping_) return;
+  }
   if (pendingVideo_ >= options_.maxPendingVideoFrames) {
     // Back-pressure without waiting: this frame is dropped and the run of drops noted.
     if (dropRun_.frames == 0) dropRun_.from_ms = t_ms;
@@ -374,7 +382,7 @@ void Recorder::run() {
       const auto deadline = lastCommit + options_.flushInterval;
       wake_.wait_until(lock, deadline, [&] {
         const bool ending = !queue_.empty() && std::holds_alternative<EndItem>(queue_.back());
-        return stopping_ || flushRequested_ || pendingStart_.has_value() || ending;
+        return stopping_ || flushRequested_ || videoWaiting_ || pendingStart_.has_value() || ending;
       });
       if (pendingStart_) {
         start = std::move(pendingStart_);

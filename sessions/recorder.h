@@ -56,6 +56,11 @@ class Recorder {
     /// (the trial's thread never waits). 60 frames of 640x480 are ~55 MB. Agent steps
     /// and events are never dropped.
     size_t maxPendingVideoFrames = 60;
+    /// What a camera frame beyond maxPendingVideoFrames does: dropped (a live trial,
+    /// whose control loop must never wait), or waits until the writer has caught up
+    /// (an offline simulation with no real-time clock: nothing dropped, the trial slows).
+    enum class VideoBackPressure { DropFrames, WaitForWriter };
+    VideoBackPressure videoBackPressure = VideoBackPressure::DropFrames;
     /// Called once, on the recorder thread, when recording stops because of an error.
     std::function<void(const std::string& message)> onFailure;
   };
@@ -142,6 +147,7 @@ class Recorder {
   std::optional<std::string> openError_;
   std::optional<std::string> failure_;
   Stats stats_;
+  bool videoWaiting_ = false;  // a producer waits for room (VideoBackPressure::WaitForWriter)
   size_t pendingVideo_ = 0;  // video frames queued or in the batch being written
   /// Camera frames dropped since the last one accepted (written as one event when the run ends).
   struct DropRun {

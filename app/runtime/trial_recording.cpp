@@ -13,8 +13,9 @@
 
 namespace eiha::app {
 
-TrialRecording::TrialRecording(const std::string& dbPath) {
+TrialRecording::TrialRecording(const std::string& dbPath, bool waitForVideo) {
   sessions::Recorder::Options options;
+  if (waitForVideo) options.videoBackPressure = sessions::Recorder::Options::VideoBackPressure::WaitForWriter;
   options.onFailure = [dbPath](const std::string& message) {
     std::cerr << "eiha: recording into " << dbPath << " stopped: " << message << "\n";
   };
@@ -77,8 +78,8 @@ std::optional<int64_t> TrialRecording::trialId() const { return recorder_->trial
 std::optional<std::string> TrialRecording::failure() const { return recorder_->failure(); }
 bool TrialRecording::flush() { return recorder_->flush(); }
 
-std::unique_ptr<TrialObserver> makeTrialRecorder(const std::string& dbPath) {
-  return std::make_unique<TrialRecording>(dbPath);
+std::unique_ptr<TrialObserver> makeTrialRecorder(const std::string& dbPath, bool waitForVideo) {
+  return std::make_unique<TrialRecording>(dbPath, waitForVideo);
 }
 
 std::string defaultDatabasePath() {

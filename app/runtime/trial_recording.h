@@ -21,7 +21,9 @@ namespace eiha::app {
 class TrialRecording : public TrialObserver {
  public:
   /// Opens (creating or upgrading, with crash recovery) the database; throws std::runtime_error.
-  explicit TrialRecording(const std::string& dbPath);
+  /// waitForVideo: camera frames the writer cannot keep up with make the trial wait
+  /// (an offline run with no real-time clock) instead of being dropped (a live trial).
+  explicit TrialRecording(const std::string& dbPath, bool waitForVideo = false);
   ~TrialRecording() override;
 
   void trialStarted(const TrialInfo& info, const eiha::core::SensorLayout& layout) override;
@@ -49,7 +51,8 @@ class TrialRecording : public TrialObserver {
 /// Opens (creating or upgrading it, with crash recovery) the study database at dbPath
 /// and returns an observer that records one trial into it on the recorder thread.
 /// The object is a TrialRecording (dynamic_cast for trialId(), recordFinalExperiences()).
-std::unique_ptr<TrialObserver> makeTrialRecorder(const std::string& dbPath);  // throws std::runtime_error
+std::unique_ptr<TrialObserver> makeTrialRecorder(const std::string& dbPath,
+                                                 bool waitForVideo = false);  // throws std::runtime_error
 
 /// ~/.local/share/eiha-workbench/sessions.sqlite ($XDG_DATA_HOME honoured); creates
 /// the folder (owner-only, 0700) when missing.

@@ -128,7 +128,9 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
     }
     trial_ = std::make_unique<SimulatedTrial>(config);
     feed_ = std::make_unique<Feed>(*this);
-    recorder_ = makeTrialRecorder(request.databasePath.toStdString());
+    // An all-simulated trial has no real-time clock: it waits for the video encoder
+    // rather than dropping frames; a trial with real devices must never wait.
+    recorder_ = makeTrialRecorder(request.databasePath.toStdString(), /*waitForVideo=*/!devices_);
     recording_ = dynamic_cast<TrialRecording*>(recorder_.get());
     trial_->addObserver(feed_.get());
     trial_->addObserver(recorder_.get());  // real cameras' images replace the rendered ones (SimulatedTrial)

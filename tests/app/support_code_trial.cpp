@@ -21,7 +21,7 @@ int64_t recordCodeTrial(const QString& databasePath, int steps, uint64_t seed) {
   config.timeLimit_s = steps / 10.0;
   config.stopWhenBothLearned = false;
   SimulatedTrial trial(config);
-  auto recorder = makeTrialRecorder(databasePath.toStdString());
+  auto recorder = makeTrialRecorder(databasePath.toStdString(), /*waitForVideo=*/true);  // every frame, for frame-exact checks
   auto* recording = dynamic_cast<TrialRecording*>(recorder.get());
   trial.addObserver(recorder.get());
   trial.setRenderImages(true);

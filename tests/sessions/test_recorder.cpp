@@ -386,6 +386,39 @@ TEST_F(RecorderTest, BackPressureDropsCameraFramesNeverSteps) {
   for (int i = 0; i < 10; ++i) EXPECT_EQ(times[i], 1000 + i * 100);
 }
 
+TEST_F(RecorderTest, WaitForWriterKeepsEveryCameraFrameOfAnOfflineRun) {
+  // The same 25 frames with room for 10, but an offline run that may wait: the
+  // producer waits for the writer (woken although its flush interval is an hour)
+  // and all 25 frames are written at t = 1000 + 100 i ms; nothing is dropped.
+  const std::string file = path("study.sqlite");
+  int64_t trialId = 0;
+  Recorder::Stats stats;
+  {
+    Recorder::Options options = roomForTenCameraFrames();
+    options.videoBackPressure = Recorder::Options::VideoBackPressure::WaitForWriter;
+    Recorder recorder(file, std::move(options));
+    trialId = recorder.startTrial(start_, layout_);
+    for (int i = 0; i < 25; ++i) {
+      recorder.step(syntheticSnapshot(layout_, i));
+      recorder.videoFrame("robot_camera", 1000 + i * 100, VideoImage{32, 24, std::vector<uint8_t>(32 * 24 * 3, 7)});
+    }
+    recorder.endTrial({"complete", "", 3500});
+    ASSERT_TRUE(recorder.flush());
+    stats = recorder.stats();
+  }
+  EXPECT_EQ(stats.videoFrames, 25);
+  EXPECT_EQ(stats.videoFramesDropped, 0);
+  Database db;
+  ASSERT_TRUE(db.open(file).ok());
+  EXPECT_TRUE(EventDao(db.connection()).events(trialId, "video_frames_dropped").empty());
+  MediaDao media(db.connection());
+  const auto files = media.media(trialId);
+  ASSERT_EQ(files.size(), 1u);
+  const auto times = media.frameTimes(files[0].id);
+  ASSERT_EQ(times.size(), 25u);
+  for (int i = 0; i < 25; ++i) EXPECT_EQ(times[i], 1000 + i * 100);
+}
+
 TEST_F(RecorderTest, CameraFramesAreAcceptedAgainOnceWritten) {
   // Two rounds of 15 frames with room for 10: each round drops 5, and the
   // frames written in between make room again (two runs, two events).
