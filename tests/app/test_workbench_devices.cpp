@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 #include <QAction>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -206,21 +209,28 @@ TEST_F(WorkbenchDevices, CameraFileAndDrumFileFeedTheTrial) {
   const size_t image0 = layout.require("image_00");
   // Every frame with camera values holds the grid of one of Megamind's frames
   // (not the rendered simulation), and face_detected is 1 in nearly all of them.
-  int cameraFrames = 0, withFace = 0;
+  // The face ratio is taken over the distinct video frames the trial saw: under
+  // load the camera falls behind and one video frame is held over several steps.
+  int cameraFrames = 0;
+  std::map<size_t, bool> faceByVideoFrame;  // matched Megamind frame -> face_detected
   for (const auto& frame : frames) {
     if (std::isnan(frame.raw[image0])) continue;  // camera not live yet
     ++cameraFrames;
     double best = std::numeric_limits<double>::infinity();
-    for (const auto& grid : videoGrids) {
+    size_t bestIndex = 0;
+    for (size_t g = 0; g < videoGrids.size(); ++g) {
       double worst = 0.0;
-      for (size_t i = 0; i < 64; ++i) worst = std::max(worst, std::abs(grid[i] - frame.raw[image0 + i]));
-      best = std::min(best, worst);
+      for (size_t i = 0; i < 64; ++i) worst = std::max(worst, std::abs(videoGrids[g][i] - frame.raw[image0 + i]));
+      if (worst < best) best = worst, bestIndex = g;
     }
     EXPECT_LT(best, 1.0) << "step " << frame.step << ": the image variables are not a Megamind frame's";
-    withFace += frame.raw[face] == 1.0;
+    faceByVideoFrame[bestIndex] = frame.raw[face] == 1.0;
   }
   EXPECT_GE(cameraFrames, static_cast<int>(frames.size()) - 10);  // live within the first second
-  EXPECT_GE(withFace, cameraFrames * 9 / 10) << withFace << " of " << cameraFrames;
+  const auto withFace = std::count_if(faceByVideoFrame.begin(), faceByVideoFrame.end(),
+                                      [](const auto& entry) { return entry.second; });
+  EXPECT_GE(withFace * 10, static_cast<long>(faceByVideoFrame.size()) * 9)
+      << withFace << " of " << faceByVideoFrame.size() << " video frames";
 
   // The file's beats, at the track's hit times (trial time = file time), up to the end.
   const int64_t end_ms = frames.back().t_ms;
