@@ -70,6 +70,11 @@ std::optional<std::string> LocalSlurm::missingCapability() {
   for (const char* program : {"munged", "slurmctld", "slurmd", "sbatch", "squeue", "scontrol", "sinfo"})
     if (programPath(program).isEmpty())
       return std::string(program) + " (install the Debian packages slurm-wlm and munge)";
+  // slurmd 22.05 initialises its cgroup plugin even with proctrack/linuxproc and
+  // task/none, and exits when no cgroup filesystem is mounted (e.g. in a bare chroot).
+  if (!QFile::exists(QStringLiteral("/sys/fs/cgroup/cgroup.controllers")) &&
+      QDir(QStringLiteral("/sys/fs/cgroup")).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty())
+    return "a cgroup filesystem mounted at /sys/fs/cgroup (slurmd 22.05 will not start without one)";
   return std::nullopt;
 }
 
