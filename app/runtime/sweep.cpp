@@ -13,6 +13,7 @@
 
 #include "app/runtime/parameters_json.h"
 #include "app/runtime/text_format.h"
+#include "core/analysis/statistics.h"
 
 namespace eiha::app {
 
@@ -46,22 +47,6 @@ std::string knownKeys(const QJsonObject& json) {
 
 using text::fmt;
 using text::pad;
-
-std::optional<double> meanOf(const std::vector<double>& v) {
-  if (v.empty()) return std::nullopt;
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  return sum / static_cast<double>(v.size());
-}
-
-/// Sample standard deviation (n - 1); nullopt below two values.
-std::optional<double> sdOf(const std::vector<double>& v) {
-  if (v.size() < 2) return std::nullopt;
-  const double m = *meanOf(v);
-  double ss = 0.0;
-  for (double x : v) ss += (x - m) * (x - m);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
 
 double percentOf(int k, int n) { return n ? 100.0 * k / n : 0.0; }
 
@@ -166,9 +151,9 @@ std::string formatSweepTable(const SweepResults& results) {
   out << pad("value", valueWidth) << pad("peekaboo", 10) << pad("%", 6) << pad("drumming", 10) << pad("%", 6)
       << pad("peekaboo time (s) mean (SD)", 30) << "drumming time (s) mean (SD)\n";
   auto time = [](const std::vector<double>& v) {
-    const auto m = meanOf(v);
+    const auto m = eiha::core::mean(v);
     if (!m) return std::string("-");
-    const auto sd = sdOf(v);
+    const auto sd = eiha::core::sampleStandardDeviation(v);
     return fmt("%.1f", *m) + " (" + (sd ? fmt("%.1f", *sd) : std::string("-")) + ")";
   };
   for (const SweepPoint& p : results.points) {
@@ -190,8 +175,8 @@ std::string sweepCsv(const SweepResults& results) {
   for (const SweepPoint& p : results.points) {
     out << csvField(results.config.parameter) << "," << csvField(p.value) << "," << p.trials;
     for (size_t g = 0; g < p.learned.size(); ++g) {
-      const auto m = meanOf(p.learningTimes_s[g]);
-      const auto sd = sdOf(p.learningTimes_s[g]);
+      const auto m = eiha::core::mean(p.learningTimes_s[g]);
+      const auto sd = eiha::core::sampleStandardDeviation(p.learningTimes_s[g]);
       out << "," << p.learned[g] << "," << fmt("%.1f", percentOf(p.learned[g], p.trials)) << ","
           << (m ? fmt("%.3f", *m) : "") << "," << (sd ? fmt("%.3f", *sd) : "");
     }
