@@ -16,6 +16,7 @@
 
 #include "core/distance_kernel.h"
 #include "core/information_distance.h"
+#include "tests/support/reference_distance.h"
 #include "core/neighbour_search.h"
 
 using namespace eiha::core;

@@ -14,7 +14,7 @@
 #include <opencv2/videoio.hpp>
 #include <zmq.hpp>
 
-#include "devices/drum_track.h"
+#include "tests/support/drum_track.h"
 #include "devices/face_detector.h"
 #include "devices/intensity_grid.h"
 #include "devices/onset_detector.h"

@@ -15,9 +15,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "devices/drum_track.h"
+#include "tests/support/drum_track.h"
 #include "devices/face_detector.h"
 #include "devices/onset_detector.h"
+#include "tests/support/onset_scoring.h"
 
 using namespace eiha::devices;
 
@@ -125,23 +126,13 @@ const std::vector<FaceSetting>& faceSettings() {
   return settings;
 }
 
-/// The held-out drum tracks of tests/devices/test_onset_detector.cpp (the onset
+/// The held-out drum tracks (tests/support/drum_track.h; the onset
 /// parameters were tuned on other seeds): 60 s, 141 hits of real GMRockKit samples.
 const std::vector<DrumTrack>& heldOutTracks() {
   static const std::vector<DrumTrack> tracks = [] {
-    DrumTrackSpec fast;
-    fast.seed = 7;
-    fast.duration_s = 40.0;
-    fast.tempoStart_bpm = 100.0;
-    fast.tempoEnd_bpm = 210.0;
-    fast.noiseLevel = 0.01;
-    DrumTrackSpec slow;
-    slow.seed = 11;
-    slow.duration_s = 20.0;
-    slow.tempoStart_bpm = 140.0;
-    slow.tempoEnd_bpm = 90.0;
-    slow.noiseLevel = 0.003;
-    return std::vector<DrumTrack>{buildDrumTrack(fast), buildDrumTrack(slow)};
+    std::vector<DrumTrack> built;
+    for (const DrumTrackSpec& spec : heldOutDrumTrackSpecs()) built.push_back(buildDrumTrack(spec));
+    return built;
   }();
   return tracks;
 }

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "app/runtime/experiment.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 #include "core/experience_space.h"
 
 using namespace eiha::app;
@@ -101,11 +101,11 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  SimulatedTrialConfig config = trialConfigFor("stm", seed, minutes, eiha::devices::SimPerception::Truth);
+  TrialRunnerConfig config = trialConfigFor("stm", seed, minutes, eiha::devices::SimPerception::Truth);
   config.stopWhenBothLearned = false;
   config.parameters.experience.forgetEnabled = false;
   config.parameters.experience.mergeEnabled = false;
-  SimulatedTrial trial(config);
+  TrialRunner trial(config);
   FrameRecorder recorder;
   trial.addObserver(&recorder);
   std::vector<double> stepMs, stepCpuMs;

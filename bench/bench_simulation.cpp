@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "app/runtime/experiment.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 
 using namespace eiha::app;
 
@@ -30,9 +30,9 @@ void BM_TruthTrial10Minutes(benchmark::State& state) {
   double wall = 0.0;
   SelectionCounter counter;
   for (auto _ : state) {
-    SimulatedTrialConfig config = trialConfigFor(condition, 1, 10.0, eiha::devices::SimPerception::Truth);
+    TrialRunnerConfig config = trialConfigFor(condition, 1, 10.0, eiha::devices::SimPerception::Truth);
     config.stopWhenBothLearned = false;  // always the full 10 minutes
-    SimulatedTrial trial(config);
+    TrialRunner trial(config);
     trial.addObserver(&counter);
     const auto t0 = std::chrono::steady_clock::now();
     trial.runToEnd();

@@ -1,5 +1,5 @@
 // Soak: one long simulated trial at full speed with rendering and recording, as
-// the workbench runs it (SimulatedTrial with rendered camera images, TrialRecording
+// the workbench runs it (TrialRunner with rendered camera images, TrialRecording
 // into a study database). Samples the process's resident memory every 10 s of wall
 // time and prints it as a table, with the recorder's backlog (steps and video
 // frames handed over but not yet committed); at the end drains the recorder and
@@ -21,7 +21,7 @@
 #include <string>
 
 #include "app/runtime/experiment.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 #include "app/runtime/trial_recording.h"
 #include "sessions/database.h"
 #include "sessions/recorder.h"
@@ -62,15 +62,15 @@ int main(int argc, char** argv) {
   const std::string dbPath = argc > 2 && *argv[2] ? argv[2] : dir.filePath("soak.sqlite").toStdString();
   const double maxRss_MiB = argc > 3 ? std::stod(argv[3]) : 8192.0;
 
-  app::SimulatedTrialConfig config = app::trialConfigFor("stm", 1, minutes, devices::SimPerception::Truth);
+  app::TrialRunnerConfig config = app::trialConfigFor("stm", 1, minutes, devices::SimPerception::Truth);
   config.stopWhenBothLearned = false;  // the whole time, never stopping early
   config.realTime = false;             // full speed
-  app::SimulatedTrial trial(config);
+  app::TrialRunner trial(config);
   auto recording = std::make_unique<app::TrialRecording>(dbPath);
   VideoCounter video;
   trial.addObserver(recording.get());
   trial.addObserver(&video);
-  trial.setBeforeEnd([&](const app::SimulatedTrial& t) { recording->recordFinalExperiences(t.agent().experiences()); });
+  trial.setBeforeEnd([&](const app::TrialRunner& t) { recording->recordFinalExperiences(t.agent().experiences()); });
   trial.setRenderImages(true);
 
   std::printf("soak: %.0f simulated minutes of condition stm (truth perception, rendered cameras), recorded into %s\n",

@@ -26,13 +26,4 @@ class InformationDistance {
   static double variableDistance(const ExperienceWindow& a, const ExperienceWindow& b, size_t k);
 };
 
-/// Plain implementation straight from the definitions (probabilities and
-/// log2), used by the tests as the reference for InformationDistance.
-namespace reference {
-/// H(X|Y) + H(Y|X) in bits for two equally long bin sequences.
-double variableDistance(const std::vector<uint8_t>& x, const std::vector<uint8_t>& y);
-/// Mean over variables; windows given as [variable][sample].
-double distance(const std::vector<std::vector<uint8_t>>& a, const std::vector<std::vector<uint8_t>>& b);
-}  // namespace reference
-
 }  // namespace eiha::core

@@ -31,7 +31,7 @@ struct PartnerState {
 
 /// Which simulated human sits in front of the robot.
 enum class PartnerProfile {
-  Teacher,  ///< the paper's single trained teacher who shapes the robot (devices/teaching_partner.h), default
+  Teacher,  ///< the paper's single trained teacher who shapes the robot (devices/sim/teaching_partner.h), default
   Naive,    ///< a friendly untrained partner who watches the robot's face most of the time (simulated_partner.h)
 };
 /// "teacher", "naive".

@@ -104,7 +104,7 @@ int runCommand(const std::vector<std::string>& args) {
   if (!(minutes > 0)) throw UsageError("--minutes must be > 0 (got " + options.get("minutes") + ")");
   const uint64_t seed = parseSeed(options.get("seed"));
 
-  eiha::app::SimulatedTrialConfig config = eiha::app::trialConfigFor(
+  eiha::app::TrialRunnerConfig config = eiha::app::trialConfigFor(
       options.get("condition"), static_cast<uint64_t>(seed), minutes, perceptionOf(options.get("perception")));
   config.partner.profile = partnerProfileOption(options);
   config.robotProfile = robotProfileOrReal(options);

@@ -57,7 +57,7 @@ class DeviceSources {
   explicit DeviceSources(const DeviceSourceSpec& spec);
   ~DeviceSources();
 
-  /// Non-owning handles for SimulatedTrialConfig::extraSources (valid while this object lives).
+  /// Non-owning handles for TrialRunnerConfig::extraSources (valid while this object lives).
   std::vector<std::shared_ptr<eiha::devices::FrameSource>> frameSources() const;
   /// Handles that share ownership of `devices`: the devices live (and run) as long as any handle does.
   static std::vector<std::shared_ptr<eiha::devices::FrameSource>> sharedFrameSources(

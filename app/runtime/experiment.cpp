@@ -12,9 +12,9 @@
 
 namespace eiha::app {
 
-SimulatedTrialConfig trialConfigFor(const std::string& condition, uint64_t seed, double minutes,
+TrialRunnerConfig trialConfigFor(const std::string& condition, uint64_t seed, double minutes,
                                     eiha::devices::SimPerception perception) {
-  SimulatedTrialConfig config;
+  TrialRunnerConfig config;
   config.parameters = loadPreset(QString::fromStdString(condition));
   const auto names = eiha::core::EngineParameters::presetNames();
   config.condition = std::find(names.begin(), names.end(), condition) != names.end() ? condition : "custom";
@@ -24,9 +24,9 @@ SimulatedTrialConfig trialConfigFor(const std::string& condition, uint64_t seed,
   return config;
 }
 
-TrialResult runTrial(const SimulatedTrialConfig& config, const std::string& dbPath,
+TrialResult runTrial(const TrialRunnerConfig& config, const std::string& dbPath,
                      const std::vector<TrialObserver*>& observers) {
-  SimulatedTrial trial(config);
+  TrialRunner trial(config);
   std::unique_ptr<TrialObserver> recorder;
   if (!dbPath.empty()) {
     recorder = makeTrialRecorder(dbPath);
@@ -35,7 +35,7 @@ TrialResult runTrial(const SimulatedTrialConfig& config, const std::string& dbPa
   for (TrialObserver* o : observers) trial.addObserver(o);
   if (auto* recording = dynamic_cast<TrialRecording*>(recorder.get()))
     trial.setBeforeEnd(
-        [recording](const SimulatedTrial& t) { recording->recordFinalExperiences(t.agent().experiences()); });
+        [recording](const TrialRunner& t) { recording->recordFinalExperiences(t.agent().experiences()); });
   trial.runToEnd();
   const TrialEnd& end = *trial.end();
   TrialResult result;
@@ -61,11 +61,11 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
   const auto wallStart = std::chrono::steady_clock::now();
   ExperimentResults results;
   results.config = config;
-  std::vector<SimulatedTrialConfig> configs;
+  std::vector<TrialRunnerConfig> configs;
   std::vector<int> indices;  // of each trial within its condition
   for (const std::string& condition : config.conditions) {
     for (int i = 0; i < config.trials; ++i) {
-      SimulatedTrialConfig c = trialConfigFor(condition, eiha::core::deriveSeed(config.seed, static_cast<uint64_t>(i)),
+      TrialRunnerConfig c = trialConfigFor(condition, eiha::core::deriveSeed(config.seed, static_cast<uint64_t>(i)),
                                               config.minutes, config.perception);
       c.partner = config.partner;
       c.robotProfile = config.robotProfile;
@@ -75,7 +75,7 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
     }
   }
   const size_t first = config.shard.begin(configs.size()), last = config.shard.end(configs.size());
-  configs = std::vector<SimulatedTrialConfig>(configs.begin() + static_cast<std::ptrdiff_t>(first),
+  configs = std::vector<TrialRunnerConfig>(configs.begin() + static_cast<std::ptrdiff_t>(first),
                                               configs.begin() + static_cast<std::ptrdiff_t>(last));
   indices = std::vector<int>(indices.begin() + static_cast<std::ptrdiff_t>(first),
                              indices.begin() + static_cast<std::ptrdiff_t>(last));

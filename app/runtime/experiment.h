@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/runtime/diagnostics.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 #include "app/runtime/trial_shard.h"
 #include "core/analysis/turn_analysis.h"
 
@@ -23,7 +23,7 @@ struct ExperimentConfig {
   eiha::devices::SimPerception perception = eiha::devices::SimPerception::Truth;
   std::string dbPath;                                 ///< record every trial into this study database ("" = none)
   eiha::devices::SimulatedPartnerConfig partner;  ///< the same for every condition (teacher by default)
-  std::string robotProfile = "icub";               ///< robot timing profile (SimulatedTrialConfig)
+  std::string robotProfile = "icub";               ///< robot timing profile (TrialRunnerConfig)
   /// Run only this part of the condition-major trial list (same seeds as the whole run).
   TrialShard shard;
   /// Attach a DiagnosticsObserver to every trial (TrialResult::diagnostics).
@@ -58,14 +58,14 @@ struct ExperimentResults {
 
 /// Runs one simulated trial to the end and summarises it (recording it into
 /// `dbPath` when not empty). Throws std::runtime_error on a bad condition or database.
-TrialResult runTrial(const SimulatedTrialConfig& config, const std::string& dbPath = {},
+TrialResult runTrial(const TrialRunnerConfig& config, const std::string& dbPath = {},
                      const std::vector<TrialObserver*>& observers = {});
 
 /// Runs the experiment on `jobs` threads. The results do not depend on `jobs`.
 ExperimentResults runExperiment(const ExperimentConfig& config);
 
 /// The trial configuration for a condition name ("stm", "truncated", "none" or a JSON file).
-SimulatedTrialConfig trialConfigFor(const std::string& condition, uint64_t seed, double minutes,
+TrialRunnerConfig trialConfigFor(const std::string& condition, uint64_t seed, double minutes,
                                     eiha::devices::SimPerception perception);
 
 }  // namespace eiha::app

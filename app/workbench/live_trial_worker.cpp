@@ -9,7 +9,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "app/runtime/device_sources.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 #include "app/runtime/trial_recording.h"
 #include "core/action_repertoire.h"
 #include "devices/pupil_source.h"
@@ -104,7 +104,7 @@ LiveBatch LiveTrialWorker::takeBatch() {
 
 void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeLimitMinutes) {
   try {
-    SimulatedTrialConfig config;
+    TrialRunnerConfig config;
     config.condition = request.info.condition;
     config.parameters = request.parameters;
     config.seed = request.info.seed;
@@ -126,14 +126,14 @@ void LiveTrialWorker::start(const TrialRequest& request, double speed, int timeL
       moveRobotToRest(*devices_->robotBody());
       config.robotBody = std::shared_ptr<eiha::devices::RobotBody>(devices_->robotBody(), [](eiha::devices::RobotBody*) {});
     }
-    trial_ = std::make_unique<SimulatedTrial>(config);
+    trial_ = std::make_unique<TrialRunner>(config);
     feed_ = std::make_unique<Feed>(*this);
     // An all-simulated trial has no real-time clock: it waits for the video encoder
     // rather than dropping frames; a trial with real devices must never wait.
     recorder_ = makeTrialRecorder(request.databasePath.toStdString(), /*waitForVideo=*/!devices_);
     recording_ = dynamic_cast<TrialRecording*>(recorder_.get());
     trial_->addObserver(feed_.get());
-    trial_->addObserver(recorder_.get());  // real cameras' images replace the rendered ones (SimulatedTrial)
+    trial_->addObserver(recorder_.get());  // real cameras' images replace the rendered ones (TrialRunner)
     if (devices_) trial_->addObserver(devices_->markerObserver());  // trial markers to Pupil Capture
     trial_->setRenderImages(true);
     trial_->start();

@@ -25,13 +25,13 @@ class PupilSource;
 namespace eiha::app {
 
 class DeviceSources;
-class SimulatedTrial;
+class TrialRunner;
 class TrialObserver;
 class TrialRecording;
 
 /// Runs one simulated trial on its own thread (the "trial" thread; the
 /// object is moved there by LiveTrialController): steps the
-/// SimulatedTrial from a timer at 1x, 2x, 5x, 10x real time or as fast as
+/// TrialRunner from a timer at 1x, 2x, 5x, 10x real time or as fast as
 /// possible, records it through the trial recorder, projects new experiences
 /// onto the map and collects what the views need into a LiveBatch that the
 /// GUI thread takes (takeBatch) at most ~30 times per second. Slots are
@@ -91,7 +91,7 @@ class LiveTrialWorker : public QObject {
   void startDevices(const TrialRequest& request);
   void stopDevices();
 
-  std::unique_ptr<SimulatedTrial> trial_;
+  std::unique_ptr<TrialRunner> trial_;
   std::unique_ptr<Feed> feed_;
   std::unique_ptr<TrialObserver> recorder_;
   TrialRecording* recording_ = nullptr;  // recorder_ as its concrete type

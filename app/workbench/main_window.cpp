@@ -146,6 +146,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   const QString savedMode = WorkbenchSettings::value(WorkbenchSettings::Mode).toString();
   for (Mode m : {Mode::Run, Mode::Explore, Mode::Code, Mode::Results})
     if (savedMode == QLatin1String(modeKey(m))) setMode(m);
+  // Both lists read the same study; whichever opens it first runs the crash
+  // recovery, and both report it.
+  connect(explore_->browser(), &SessionBrowser::trialsRecovered, code_->browser(), &SessionBrowser::noteRecovery);
+  connect(code_->browser(), &SessionBrowser::trialsRecovered, explore_->browser(), &SessionBrowser::noteRecovery);
   explore_->browser()->refresh(run_->setup()->databasePath());
   code_->browser()->refresh(run_->setup()->databasePath());
   statusBar()->showMessage(tr("Ready"));

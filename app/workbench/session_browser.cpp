@@ -107,7 +107,13 @@ void SessionBrowser::refresh(const QString& databasePath) {
     QMetaObject::invokeMethod(
         qApp,
         [self, listing, generation] {
-          if (!self || self->generation_ != generation) return;  // a newer refresh is under way
+          if (!self) return;
+          const int recovered = listing->recoveredTrials;
+          if (recovered > 0) emit self->trialsRecovered(listing->databasePath, recovered);
+          if (self->generation_ != generation) {  // a newer refresh is under way
+            self->noteRecovery(listing->databasePath, recovered);
+            return;
+          }
           self->loading_ = false;
           self->showListing(*listing);
         },
@@ -154,14 +160,30 @@ void SessionBrowser::showListing(const Listing& listing) {
   list_->addTopLevelItems(items);
   list_->setSortingEnabled(true);
   list_->sortByColumn(IdColumn, Qt::DescendingOrder);
-  QString status = tr("%n trial(s) in %1", "", static_cast<int>(summaries.size())).arg(listing.databasePath);
-  if (listing.recoveredTrials > 0)
-    status += tr("; %n trial(s) found still running after a crash, now marked interrupted", "",
-                 listing.recoveredTrials);
-  status_->setText(status);
+  listedTrials_ = static_cast<int>(summaries.size());
+  recoveriesShown_ = recoveriesToShow_ + listing.recoveredTrials;
+  recoveriesToShow_ = 0;
+  showStatus();
   if (pendingSelection_) selectNow(*pendingSelection_);
   pendingSelection_.reset();
   emit listed(static_cast<int>(summaries.size()));
+}
+
+void SessionBrowser::showStatus() {
+  QString status = tr("%n trial(s) in %1", "", listedTrials_).arg(databasePath_);
+  if (recoveriesShown_ > 0)
+    status += tr("; %n trial(s) found still running after a crash, now marked interrupted", "", recoveriesShown_);
+  status_->setText(status);
+}
+
+void SessionBrowser::noteRecovery(const QString& databasePath, int trials) {
+  if (trials <= 0 || databasePath != databasePath_) return;
+  if (loading_) {
+    recoveriesToShow_ += trials;  // shown with the list being read
+    return;
+  }
+  recoveriesShown_ += trials;
+  showStatus();
 }
 
 QString SessionBrowser::statusText() const { return status_->text(); }

@@ -57,17 +57,24 @@ class SessionBrowser : public QWidget {
   QString text(qint64 trialId, Column column) const;
   /// Selects a trial's row (once the list being read arrives, if a refresh is under way).
   void select(qint64 trialId);
+  /// Reports in the status line that `trials` crashed trials of `databasePath`
+  /// were marked interrupted by another reader of the same study (whichever
+  /// reader opens the file first runs the recovery; the others find nothing).
+  void noteRecovery(const QString& databasePath, int trials);
 
  signals:
   /// A refresh finished: the list shows `trials` trials (0 when the file could not be read).
   void listed(int trials);
   /// A trial was chosen (double click or Enter).
   void trialActivated(qint64 trialId);
+  /// Opening `databasePath` marked `trials` crashed trials interrupted.
+  void trialsRecovered(const QString& databasePath, int trials);
 
  private:
   struct Listing;
   void showListing(const Listing& listing);
   void selectNow(qint64 trialId);
+  void showStatus();
 
   QTreeWidget* list_;
   QLabel* status_;
@@ -75,6 +82,9 @@ class SessionBrowser : public QWidget {
   bool loading_ = false;
   int generation_ = 0;                  // of the latest refresh; older results are ignored
   std::optional<qint64> pendingSelection_;
+  int listedTrials_ = 0;                // in the list shown
+  int recoveriesShown_ = 0;             // crashed trials reported in the status line
+  int recoveriesToShow_ = 0;            // reported while a refresh was reading
   QList<QPointer<QThread>> loaders_;
 };
 

@@ -19,9 +19,9 @@ struct TrialRequest {
   eiha::core::EngineParameters parameters;  ///< validated
   QString databasePath;                     ///< study database the trial is recorded to
   QString robotCameraSource, eyeTrackerSource, drumSource;  ///< "simulated" or the real source's address
-  /// The simulated partner (SimulatedTrialConfig::partner.profile).
+  /// The simulated partner (TrialRunnerConfig::partner.profile).
   eiha::devices::PartnerProfile partner = eiha::devices::PartnerProfile::Teacher;
-  /// The robot's timing profile, "icub" or "fast" (SimulatedTrialConfig::robotProfile).
+  /// The robot's timing profile, "icub" or "fast" (TrialRunnerConfig::robotProfile).
   std::string robotProfile = "icub";
   /// The real devices to build (DeviceSources); absent ones stay simulated.
   DeviceSourceSpec devices;

@@ -6,7 +6,7 @@
 #include <QFileInfo>
 #include <stdexcept>
 
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 #include "app/runtime/trial_recording.h"
 #include "sessions/database.h"
 #include "sessions/media_dao.h"
@@ -14,13 +14,13 @@
 namespace eiha::app::testing {
 
 int64_t recordCodeTrial(const QString& databasePath, int steps, uint64_t seed) {
-  SimulatedTrialConfig config;
+  TrialRunnerConfig config;
   config.seed = seed;
   config.study = "code-study";
   config.participant = "P03";
   config.timeLimit_s = steps / 10.0;
   config.stopWhenBothLearned = false;
-  SimulatedTrial trial(config);
+  TrialRunner trial(config);
   auto recorder = makeTrialRecorder(databasePath.toStdString(), /*waitForVideo=*/true);  // every frame, for frame-exact checks
   auto* recording = dynamic_cast<TrialRecording*>(recorder.get());
   trial.addObserver(recorder.get());

@@ -4,7 +4,7 @@
 #include <regex>
 
 #include "app/runtime/experiment.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 
 using namespace eiha::app;
 
@@ -40,8 +40,8 @@ struct Collector : TrialObserver {
   }
 };
 
-SimulatedTrialConfig shortTrial(double seconds, uint64_t seed, const std::string& condition = "stm") {
-  SimulatedTrialConfig c = trialConfigFor(condition, seed, seconds / 60.0, eiha::devices::SimPerception::Truth);
+TrialRunnerConfig shortTrial(double seconds, uint64_t seed, const std::string& condition = "stm") {
+  TrialRunnerConfig c = trialConfigFor(condition, seed, seconds / 60.0, eiha::devices::SimPerception::Truth);
   return c;
 }
 
@@ -55,8 +55,8 @@ std::vector<std::string> lines(const std::vector<eiha::core::TrialEvent>& events
 }  // namespace
 
 // 30 s at 10 Hz: frames at 0, 100, ..., 30000 ms = 301 agent steps; the trial ends at 30000 ms.
-TEST(SimulatedTrial, RunsToTheTimeLimitAndNotifiesInOrder) {
-  SimulatedTrial trial(shortTrial(30, 3));
+TEST(TrialRunner, RunsToTheTimeLimitAndNotifiesInOrder) {
+  TrialRunner trial(shortTrial(30, 3));
   Collector c;
   trial.addObserver(&c);
   const TrialEnd end = trial.runToEnd();
@@ -82,9 +82,9 @@ TEST(SimulatedTrial, RunsToTheTimeLimitAndNotifiesInOrder) {
   EXPECT_EQ(trial.jointAngles_deg().size(), 38u);
 }
 
-TEST(SimulatedTrial, SameSeedSameTrialDifferentSeedDifferentTrial) {
+TEST(TrialRunner, SameSeedSameTrialDifferentSeedDifferentTrial) {
   auto run = [](uint64_t seed) {
-    SimulatedTrial trial(shortTrial(60, seed));
+    TrialRunner trial(shortTrial(60, seed));
     Collector c;
     trial.addObserver(&c);
     trial.runToEnd();
@@ -98,8 +98,8 @@ TEST(SimulatedTrial, SameSeedSameTrialDifferentSeedDifferentTrial) {
 }
 
 // The outcome is the turn analysis of the logged events.
-TEST(SimulatedTrial, OutcomeMatchesAnalysisOfTheLoggedEvents) {
-  SimulatedTrial trial(shortTrial(120, 2));
+TEST(TrialRunner, OutcomeMatchesAnalysisOfTheLoggedEvents) {
+  TrialRunner trial(shortTrial(120, 2));
   Collector c;
   trial.addObserver(&c);
   trial.runToEnd();
@@ -123,16 +123,16 @@ struct NoAttention : eiha::devices::FrameSource {
 };
 }  // namespace
 
-TEST(SimulatedTrial, ExtraSourcesOverrideSimulatedVariables) {
-  SimulatedTrialConfig config = shortTrial(20, 4);
+TEST(TrialRunner, ExtraSourcesOverrideSimulatedVariables) {
+  TrialRunnerConfig config = shortTrial(20, 4);
   config.extraSources.push_back(std::make_shared<NoAttention>());
-  SimulatedTrial trial(config);
+  TrialRunner trial(config);
   Collector c;
   trial.addObserver(&c);
   trial.runToEnd();
   const size_t attention = trial.agent().layout().require("attention");
   for (const auto& s : c.snapshots) EXPECT_EQ(s.raw[attention], 0.0);
-  SimulatedTrial plain(shortTrial(20, 4));
+  TrialRunner plain(shortTrial(20, 4));
   Collector p;
   plain.addObserver(&p);
   plain.runToEnd();
@@ -142,9 +142,9 @@ TEST(SimulatedTrial, ExtraSourcesOverrideSimulatedVariables) {
 }
 
 // Real perception: the Haar detector on rendered frames; both cameras are sent as video.
-TEST(SimulatedTrial, RealPerceptionRendersAndSendsBothCameras) {
-  SimulatedTrialConfig config = trialConfigFor("stm", 5, 3.0 / 60.0, eiha::devices::SimPerception::Real);
-  SimulatedTrial trial(config);
+TEST(TrialRunner, RealPerceptionRendersAndSendsBothCameras) {
+  TrialRunnerConfig config = trialConfigFor("stm", 5, 3.0 / 60.0, eiha::devices::SimPerception::Real);
+  TrialRunner trial(config);
   Collector c;
   trial.addObserver(&c);
   trial.runToEnd();
@@ -174,10 +174,10 @@ struct EveryOtherFrameCamera : eiha::devices::FrameSource {
 // rendered robot camera from the first frame on, also before its first image; the
 // rendered scene camera stays. 3 s = 31 frames: the camera delivers on frames 1, 3, ...,
 // 29 = 15 images, and no rendered (320x240) robot-camera image is sent.
-TEST(SimulatedTrial, RealCameraImagesReplaceTheRenderedOnes) {
-  SimulatedTrialConfig config = trialConfigFor("stm", 5, 3.0 / 60.0, eiha::devices::SimPerception::Real);
+TEST(TrialRunner, RealCameraImagesReplaceTheRenderedOnes) {
+  TrialRunnerConfig config = trialConfigFor("stm", 5, 3.0 / 60.0, eiha::devices::SimPerception::Real);
   config.extraSources.push_back(std::make_shared<EveryOtherFrameCamera>());
-  SimulatedTrial trial(config);
+  TrialRunner trial(config);
   Collector c;
   trial.addObserver(&c);
   trial.runToEnd();

@@ -35,7 +35,7 @@
 #include "app/workbench/trial_controls.h"
 #include "app/workbench/trial_setup_panel.h"
 #include "core/sensor_layout.h"
-#include "devices/drum_track.h"
+#include "tests/support/drum_track.h"
 #include "sessions/database.h"
 #include "sessions/event_dao.h"
 #include "sessions/frame_dao.h"

@@ -200,7 +200,7 @@ TEST_F(WorkbenchWindow, SetupNamesABadParameterAndBlocksTheStart) {
 }
 
 // The partner and robot timing chosen in the setup reach the trial: the recorded trial's
-// sources name them (SimulatedTrial writes simulation.partner and simulation.robot_profile).
+// sources name them (TrialRunner writes simulation.partner and simulation.robot_profile).
 // Both choices are locked while the trial runs, like the rest of the setup.
 TEST_F(WorkbenchWindow, PartnerAndRobotTimingChoicesReachTheTrial) {
   MainWindow window;

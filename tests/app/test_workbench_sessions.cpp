@@ -16,7 +16,7 @@
 #include <QTest>
 
 #include "tests/app/support_workbench_fixture.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 #include "app/runtime/trial_recording.h"
 #include "app/workbench/explore_page.h"
 #include "app/workbench/live_trial_controller.h"
@@ -43,11 +43,11 @@ TEST_F(WorkbenchSessions, InterruptedTrialIsListedAsSuchAndOpensInExplore) {
   constexpr int kSteps = 80;
   int64_t trialId = 0;
   {
-    eiha::app::SimulatedTrialConfig config;
+    eiha::app::TrialRunnerConfig config;
     config.seed = 11;
     config.study = "crash-study";
     config.participant = "P07";
-    eiha::app::SimulatedTrial trial(config);
+    eiha::app::TrialRunner trial(config);
     auto recorder = eiha::app::makeTrialRecorder(databasePath_.toStdString());
     auto* recording = dynamic_cast<eiha::app::TrialRecording*>(recorder.get());
     ASSERT_NE(recording, nullptr);

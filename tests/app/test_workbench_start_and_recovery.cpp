@@ -12,6 +12,7 @@
 #include <QStatusBar>
 #include <QTest>
 
+#include "app/workbench/code_page.h"
 #include "app/workbench/explore_page.h"
 #include "app/workbench/live_trial_controller.h"
 #include "app/workbench/main_window.h"
@@ -156,8 +157,14 @@ TEST_F(WorkbenchStartAndRecovery, OpeningTheStudyRecoversACrashedTrialNotARecord
   EXPECT_EQ(browser->text(liveId, SessionBrowser::StatusColumn), QStringLiteral("running"));
   // Ended at its last recorded frame, 2.5 s after its start: 0:02.
   EXPECT_EQ(browser->text(crashedId, SessionBrowser::DurationColumn), QStringLiteral("0:02"));
+  // Both lists of the window read the study at start; whichever opened it first
+  // ran the recovery, and both say so.
   EXPECT_TRUE(browser->statusText().contains(QStringLiteral("1 trial(s) found still running after a crash")))
       << browser->statusText().toStdString();
+  SessionBrowser* codeBrowser = window.codePage()->browser();
+  ASSERT_TRUE(eiha::app::testing::waitForList(codeBrowser));
+  EXPECT_TRUE(codeBrowser->statusText().contains(QStringLiteral("1 trial(s) found still running after a crash")))
+      << codeBrowser->statusText().toStdString();
   EXPECT_EQ(trialRow(crashedId).status, "interrupted");
   EXPECT_EQ(trialRow(liveId).status, "running");
 

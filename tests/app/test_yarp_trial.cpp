@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "app/runtime/device_sources.h"
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 #include "app/workbench/robot_choice_widget.h"
 #include "app/workbench/run_page.h"
 #include "app/workbench/trial_setup_panel.h"
@@ -86,13 +86,13 @@ TEST_F(YarpTrialTest, ARobotThatVanishesMidTrialIsRecordedAndTheTrialGoesOn) {
   waitForRobot(*devices->robotBody(), 5000);
   moveRobotToRest(*devices->robotBody());
 
-  SimulatedTrialConfig config;
+  TrialRunnerConfig config;
   config.timeLimit_s = 3.0;
   config.stopWhenBothLearned = false;
   config.realTime = true;
   config.extraSources = DeviceSources::sharedFrameSources(devices);
   config.robotBody = DeviceSources::sharedRobotBody(devices);
-  SimulatedTrial trial(config);
+  TrialRunner trial(config);
   std::thread vanish([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     board->shutdown();
@@ -111,4 +111,61 @@ TEST_F(YarpTrialTest, ARobotThatVanishesMidTrialIsRecordedAndTheTrialGoesOn) {
   const auto requests = board->requests();
   EXPECT_TRUE(std::any_of(requests.begin(), requests.end(),
                           [](const std::string& r) { return r.find(": get don ") != std::string::npos; }));
+}
+
+namespace {
+
+/// A robot body whose every action takes 700 ms of wall time, whatever the action:
+/// unlike any duration of the simulated iCub.
+class SevenHundredMillisecondBody : public eiha::devices::RobotBody {
+ public:
+  std::vector<double> jointAngles_deg() const override { return std::vector<double>(38, 0.0); }
+  void execute(eiha::core::ActionId action) override {
+    current_ = action;
+    started_ = std::chrono::steady_clock::now();
+  }
+  bool actionFinished() const override {
+    return !current_ || std::chrono::steady_clock::now() - started_ >= std::chrono::milliseconds(700);
+  }
+  std::optional<eiha::core::ActionId> currentAction() const override {
+    return actionFinished() ? std::nullopt : current_;
+  }
+
+ private:
+  std::optional<eiha::core::ActionId> current_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace
+
+TEST_F(YarpTrialTest, TheTrialsActionEndsAreTheRealRobotsAndTheSimulatedOnesAreKeptApart) {
+  TrialRunnerConfig config;
+  config.timeLimit_s = 4.0;
+  config.stopWhenBothLearned = false;
+  config.realTime = true;
+  config.robotBody = std::make_shared<SevenHundredMillisecondBody>();
+  TrialRunner trial(config);
+  trial.runToEnd();
+  // Each action_end follows its action_start by the real body's 700 ms, seen at the first
+  // 10 Hz frame after it: 700 or 800 ms later (a frame late under load at most: 900).
+  std::optional<int64_t> started_ms;
+  int ends = 0;
+  for (const auto& e : trial.events()) {
+    if (e.kind == "action_start") {
+      EXPECT_FALSE(started_ms) << "an action started at " << e.t_ms << " before the last one ended";
+      started_ms = e.t_ms;
+    } else if (e.kind == "action_end") {
+      ASSERT_TRUE(started_ms) << "action_end at " << e.t_ms << " without an action running";
+      EXPECT_GE(e.t_ms - *started_ms, 700) << e.t_ms;
+      EXPECT_LE(e.t_ms - *started_ms, 900) << e.t_ms;
+      EXPECT_EQ(e.detail.rfind(R"({"action":")", 0), 0u) << e.detail;
+      started_ms.reset();
+      ++ends;
+    }
+  }
+  // 4 s of trial and actions of 0.7-0.9 s, the next chosen in the frame the last one ended.
+  EXPECT_GE(ends, 2);
+  // The simulated body's own ends are recorded under their own name, never as action_end.
+  EXPECT_TRUE(std::any_of(trial.events().begin(), trial.events().end(),
+                          [](const auto& e) { return e.kind == "sim_action_end"; }));
 }

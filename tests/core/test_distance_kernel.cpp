@@ -6,6 +6,7 @@
 
 #include "core/distance_kernel.h"
 #include "core/information_distance.h"
+#include "tests/support/reference_distance.h"
 #include "tests/core/support_windows.h"
 
 using namespace eiha::core;

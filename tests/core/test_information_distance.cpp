@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/information_distance.h"
+#include "tests/support/reference_distance.h"
 #include "tests/core/support_windows.h"
 
 using namespace eiha::core;

@@ -15,7 +15,7 @@
 
 #include "core/sensor_layout.h"
 #include "devices/drum_source.h"
-#include "devices/drum_track.h"
+#include "tests/support/drum_track.h"
 #include "tests/devices/support_sound_servers.h"
 #include "tests/devices/support_wait.h"
 

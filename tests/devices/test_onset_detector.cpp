@@ -10,8 +10,9 @@
 
 #include <QTemporaryDir>
 
-#include "devices/drum_track.h"
+#include "tests/support/drum_track.h"
 #include "devices/onset_detector.h"
+#include "tests/support/onset_scoring.h"
 
 using namespace eiha::devices;
 
@@ -23,16 +24,8 @@ std::vector<double> times(const std::vector<Onset>& onsets) {
 }
 bool haveKit() { return std::filesystem::exists(DrumTrackSpec{}.kitDir + "/Kick-Med.wav"); }
 
-/// The held-out track (the parameters were tuned on seeds 1-3).
-DrumTrack heldOutTrack() {
-  DrumTrackSpec spec;
-  spec.seed = 7;
-  spec.duration_s = 40.0;
-  spec.tempoStart_bpm = 100.0;
-  spec.tempoEnd_bpm = 210.0;
-  spec.noiseLevel = 0.01;
-  return buildDrumTrack(spec);
-}
+/// The first held-out track (the parameters were tuned on seeds 1-3).
+DrumTrack heldOutTrack() { return buildDrumTrack(heldOutDrumTrackSpecs().front()); }
 
 /// Onsets of `track` fed in blocks of `block` samples as a live input delivers them, with
 /// the stream time (s) at which each was reported: the end of the block that completed it.

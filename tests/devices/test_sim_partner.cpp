@@ -1,7 +1,7 @@
 // The simulated partner's response rules, with its random draws pinned by the parameters.
 #include <gtest/gtest.h>
 
-#include "devices/simulated_partner.h"
+#include "devices/sim/simulated_partner.h"
 #include "tests/devices/support_partner_script.h"
 
 using namespace eiha::devices;

@@ -9,7 +9,7 @@
 #include <QJsonObject>
 
 #include "devices/action_library.h"
-#include "devices/simulated_icub.h"
+#include "devices/sim/simulated_icub.h"
 
 using namespace eiha::devices;
 using eiha::core::ActionId;

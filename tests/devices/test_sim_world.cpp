@@ -4,10 +4,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "devices/face_detector.h"
-#include "devices/sim_geometry.h"
-#include "devices/sim_robot_camera.h"
-#include "devices/sim_scene_camera.h"
-#include "devices/sim_world.h"
+#include "devices/sim/sim_geometry.h"
+#include "devices/sim/sim_robot_camera.h"
+#include "devices/sim/sim_scene_camera.h"
+#include "devices/sim/sim_world.h"
 
 using namespace eiha::devices;
 using eiha::core::ActionId;

@@ -1,10 +1,10 @@
-// The teacher's rules (devices/teaching_partner.h, docs/simulation.md "The teacher") one by
+// The teacher's rules (devices/sim/teaching_partner.h, docs/simulation.md "The teacher") one by
 // one on scripted robot action sequences, with its random draws pinned by the parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "devices/teaching_partner.h"
+#include "devices/sim/teaching_partner.h"
 #include "tests/devices/support_partner_script.h"
 
 using namespace eiha::devices;

@@ -18,12 +18,12 @@
 #include "core/engine_parameters.h"
 #include "devices/frame_source.h"
 #include "devices/robot_body.h"
-#include "devices/sim_world.h"
+#include "devices/sim/sim_world.h"
 
 namespace eiha::app {
 
-/// Everything that defines one simulated trial. Plain data.
-struct SimulatedTrialConfig {
+/// Everything that defines one trial (simulated, or with real devices). Plain data.
+struct TrialRunnerConfig {
   std::string condition = "stm";  ///< preset name, or "custom"
   eiha::core::EngineParameters parameters = *eiha::core::EngineParameters::preset("stm");
   uint64_t seed = 1;           ///< the one seed of the trial (agent, partner, sensor noise derive from it)
@@ -39,7 +39,9 @@ struct SimulatedTrialConfig {
   std::vector<std::shared_ptr<eiha::devices::FrameSource>> extraSources;
   /// A real robot body (the iCub over YARP): the agent's actions also go to it and the agent
   /// waits for it (not for the simulated body). Requires realTime. Its joint variables and
-  /// device_lost come through extraSources.
+  /// device_lost come through extraSources. The trial's action_end events are then the real
+  /// robot's (the frame it finished, at its robot_motion_end time when it reports one); the
+  /// simulated body's ends, which the simulated partner reacts to, are kept as sim_action_end.
   std::shared_ptr<eiha::devices::RobotBody> robotBody;
   /// runToEnd() paces frames with the wall clock (10 Hz) instead of running as fast as possible.
   bool realTime = false;
@@ -48,9 +50,12 @@ struct SimulatedTrialConfig {
   std::string notes;
 };
 
-/// One trial of the paper's experiment in simulation: owns the simulated world
-/// (SimulatedICub, SimulatedPartner and their sensors) and the EIHA agent, and
-/// steps them on a virtual 10 Hz clock, deterministically from one seed.
+/// Runs one trial of the paper's experiment, simulated or with real devices:
+/// owns the simulated world (SimulatedICub, the partner and their sensors),
+/// the real sources and robot body given in its config (camera, eye tracker,
+/// drum, the iCub over YARP), and the EIHA agent, and steps them on a 10 Hz
+/// clock (virtual, or the wall clock when realTime), deterministically from
+/// one seed when everything is simulated.
 ///
 /// Per frame at t = 100 ms * k: the world advances to t and is sampled, extra
 /// sources override their variables, events go to the observers
@@ -62,17 +67,17 @@ struct SimulatedTrialConfig {
 ///
 /// Thread affinity: one thread (the GUI thread when it drives stepFrame from a
 /// timer, or a worker); observers are called on that thread.
-class SimulatedTrial {
+class TrialRunner {
  public:
   /// Loads the action definitions from the resources; throws std::runtime_error
   /// (missing resources, invalid parameters, face cascade missing in real perception).
-  explicit SimulatedTrial(SimulatedTrialConfig config);
-  ~SimulatedTrial();
+  explicit TrialRunner(TrialRunnerConfig config);
+  ~TrialRunner();
 
   /// Adds an observer (not owned; must outlive the trial). Call before start().
   void addObserver(TrialObserver* observer);
   /// Called once just before trialEnded goes out (e.g. to record the final experience space).
-  void setBeforeEnd(std::function<void(const SimulatedTrial&)> hook) { beforeEnd_ = std::move(hook); }
+  void setBeforeEnd(std::function<void(const TrialRunner&)> hook) { beforeEnd_ = std::move(hook); }
   /// Sends trialStarted. Called by the first stepFrame() if not called before.
   void start();
   /// Advances one 10 Hz frame. Returns false once the trial has ended.
@@ -92,7 +97,7 @@ class SimulatedTrial {
   int64_t now_ms() const { return lastFrame_ms_; }
   int64_t framesStepped() const { return frame_; }
   const TrialInfo& info() const { return info_; }
-  const SimulatedTrialConfig& config() const { return config_; }
+  const TrialRunnerConfig& config() const { return config_; }
   /// The turn analysis as of the last check (updated when a human turn starts and at the end).
   const eiha::core::TurnAnalysis& turns() const { return turns_; }
   /// Every event so far, in order.
@@ -118,10 +123,13 @@ class SimulatedTrial {
 
  private:
   void publish(const eiha::core::TrialEvent& event);
+  /// With a real robot: the simulated body's action_end becomes sim_action_end, and
+  /// action_end is published when the real body finishes (at its robot_motion_end).
+  void publishWithRealRobot(int64_t t_ms);
   void finish(const std::string& status);
   void checkCriterion();
 
-  SimulatedTrialConfig config_;
+  TrialRunnerConfig config_;
   TrialInfo info_;
   std::unique_ptr<eiha::core::Agent> agent_;
   std::unique_ptr<eiha::devices::SimulatedWorld> world_;
@@ -138,8 +146,9 @@ class SimulatedTrial {
   int64_t frame_ = 0;
   int64_t lastFrame_ms_ = 0;
   std::optional<TrialEnd> end_;
+  std::optional<eiha::core::ActionId> realAction_;  // started on the real robot, its end not yet published
   std::chrono::steady_clock::time_point wallStart_;
-  std::function<void(const SimulatedTrial&)> beforeEnd_;
+  std::function<void(const TrialRunner&)> beforeEnd_;
 };
 
 }  // namespace eiha::app

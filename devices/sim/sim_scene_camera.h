@@ -5,7 +5,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "devices/sim_geometry.h"
+#include "devices/sim/sim_geometry.h"
 #include "devices/partner_model.h"
 
 namespace eiha::devices {

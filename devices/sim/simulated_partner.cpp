@@ -1,10 +1,10 @@
-#include "devices/simulated_partner.h"
+#include "devices/sim/simulated_partner.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "devices/partner_behaviour.h"
+#include "devices/sim/partner_behaviour.h"
 
 namespace eiha::devices {
 

@@ -1,11 +1,11 @@
-#include "devices/teaching_partner.h"
+#include "devices/sim/teaching_partner.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "devices/partner_behaviour.h"
+#include "devices/sim/partner_behaviour.h"
 
 namespace eiha::devices {
 

@@ -1,4 +1,4 @@
-#include "devices/sim_world.h"
+#include "devices/sim/sim_world.h"
 
 #include <algorithm>
 #include <cmath>

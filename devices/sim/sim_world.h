@@ -11,11 +11,11 @@
 #include "core/random.h"
 #include "devices/face_detector.h"
 #include "devices/frame_source.h"
-#include "devices/sim_robot_camera.h"
-#include "devices/sim_scene_camera.h"
-#include "devices/simulated_icub.h"
-#include "devices/simulated_partner.h"
-#include "devices/teaching_partner.h"
+#include "devices/sim/sim_robot_camera.h"
+#include "devices/sim/sim_scene_camera.h"
+#include "devices/sim/simulated_icub.h"
+#include "devices/sim/simulated_partner.h"
+#include "devices/sim/teaching_partner.h"
 
 namespace eiha::devices {
 

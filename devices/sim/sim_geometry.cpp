@@ -1,4 +1,4 @@
-#include "devices/sim_geometry.h"
+#include "devices/sim/sim_geometry.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "devices/sim_scene_camera.h"
+#include "devices/sim/sim_scene_camera.h"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>

@@ -1,13 +1,15 @@
-#include "app/runtime/simulated_trial.h"
+#include "app/runtime/trial_runner.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
 
 #include "app/runtime/parameters_json.h"
+#include "core/action_repertoire.h"
 #include "devices/action_library.h"
 
 namespace eiha::app {
@@ -18,7 +20,7 @@ constexpr int64_t kFrame_ms = 100;  // the 10 Hz control loop
 std::string compact(const QJsonObject& o) { return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString(); }
 }  // namespace
 
-SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(config)) {
+TrialRunner::TrialRunner(TrialRunnerConfig config) : config_(std::move(config)) {
   if (config_.parameters.frameRate_hz != 10.0)
     throw std::invalid_argument("simulated trial: the simulation runs at 10 Hz (frame_rate_hz is " +
                                 std::to_string(config_.parameters.frameRate_hz) + ")");
@@ -52,27 +54,27 @@ SimulatedTrial::SimulatedTrial(SimulatedTrialConfig config) : config_(std::move(
   info_.notes = config_.notes;
 }
 
-SimulatedTrial::~SimulatedTrial() = default;
+TrialRunner::~TrialRunner() = default;
 
-void SimulatedTrial::addObserver(TrialObserver* observer) {
+void TrialRunner::addObserver(TrialObserver* observer) {
   if (observer) observers_.push_back(observer);
 }
 
-void SimulatedTrial::start() {
+void TrialRunner::start() {
   if (started_) return;
   started_ = true;
   wallStart_ = std::chrono::steady_clock::now();
   for (TrialObserver* o : observers_) o->trialStarted(info_, agent_->layout());
 }
 
-void SimulatedTrial::publish(const eiha::core::TrialEvent& event) {
+void TrialRunner::publish(const eiha::core::TrialEvent& event) {
   events_.push_back(event);
   log_.add(event);
   if (event.kind == "partner_hide_start" || event.kind == "partner_drum_start") humanTurnStarted_ = true;
   for (TrialObserver* o : observers_) o->eventHappened(event);
 }
 
-bool SimulatedTrial::stepFrame() {
+bool TrialRunner::stepFrame() {
   if (end_) return false;
   start();
   const int64_t t = frame_ * kFrame_ms;
@@ -84,7 +86,10 @@ bool SimulatedTrial::stepFrame() {
   frame_values_.t_ms = t;
   world_->sample(t, agent_->layout(), frame_values_, scratch_);
   for (const auto& source : config_.extraSources) source->sample(t, agent_->layout(), frame_values_, scratch_);
-  for (const auto& e : scratch_) publish(e);
+  if (config_.robotBody)
+    publishWithRealRobot(t);
+  else
+    for (const auto& e : scratch_) publish(e);
 
   // The agent.
   const bool idle = body().actionFinished();
@@ -93,7 +98,10 @@ bool SimulatedTrial::stepFrame() {
   if (chosen) {
     scratch_.clear();
     world_->startAction(t, *chosen, scratch_);
-    if (config_.robotBody) config_.robotBody->execute(*chosen);
+    if (config_.robotBody) {
+      config_.robotBody->execute(*chosen);
+      realAction_ = *chosen;
+    }
     for (const auto& e : scratch_) publish(e);
   }
   // Camera images: a real source's images replace the rendered ones of the same kind.
@@ -121,11 +129,26 @@ bool SimulatedTrial::stepFrame() {
   return !end_;
 }
 
-void SimulatedTrial::checkCriterion() {
+void TrialRunner::publishWithRealRobot(int64_t t_ms) {
+  std::optional<int64_t> motionEnd_ms;
+  for (eiha::core::TrialEvent& e : scratch_) {
+    if (e.kind == "action_end") e.kind = "sim_action_end";
+    if (e.kind == "robot_motion_end") motionEnd_ms = std::min(e.t_ms, t_ms);
+  }
+  for (const auto& e : scratch_) publish(e);
+  if (realAction_ && config_.robotBody->actionFinished()) {
+    const std::string detail =
+        std::string(R"({"action":")") + std::string(eiha::core::ActionRepertoire::name(*realAction_)) + "\"}";
+    publish({motionEnd_ms.value_or(t_ms), "action_end", 0.0, detail});
+    realAction_.reset();
+  }
+}
+
+void TrialRunner::checkCriterion() {
   turns_ = eiha::core::analyseTurns(log_.closedAt(lastFrame_ms_), config_.criterion);
 }
 
-void SimulatedTrial::finish(const std::string& status) {
+void TrialRunner::finish(const std::string& status) {
   if (end_) return;
   start();
   checkCriterion();
@@ -138,11 +161,11 @@ void SimulatedTrial::finish(const std::string& status) {
   for (TrialObserver* o : observers_) o->trialEnded(end);
 }
 
-void SimulatedTrial::abort() { finish("aborted"); }
+void TrialRunner::abort() { finish("aborted"); }
 
-void SimulatedTrial::stop() { finish("complete"); }
+void TrialRunner::stop() { finish("complete"); }
 
-TrialEnd SimulatedTrial::runToEnd() {
+TrialEnd TrialRunner::runToEnd() {
   start();
   while (stepFrame()) {
     if (config_.realTime) std::this_thread::sleep_until(wallStart_ + std::chrono::milliseconds(frame_ * kFrame_ms));

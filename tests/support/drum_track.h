@@ -8,7 +8,7 @@ namespace eiha::devices {
 
 /// A mono drum track with known hit times, mixed from real drum-kit samples
 /// (Debian hydrogen-data, GMRockKit: kick, snare, toms at five velocities).
-/// Used to choose and test the onset detector and in the benchmarks.
+/// Used to choose and test the onset detector and in the benchmarks (test support).
 struct DrumTrack {
   std::vector<float> samples;           ///< mono, -1..1
   int sampleRate = 44100;               ///< Hz
@@ -32,6 +32,11 @@ struct DrumTrackSpec {
 /// (Softest..Hardest), plus white noise. Throws std::runtime_error naming a
 /// sample file it cannot read.
 DrumTrack buildDrumTrack(const DrumTrackSpec& spec);
+
+/// The held-out tracks the onset detector is judged on (its parameters were
+/// tuned on seeds 1-3): seed 7, 40 s gliding 100 -> 210 bpm at -40 dBFS noise,
+/// and seed 11, 20 s gliding 140 -> 90 bpm at -50 dBFS noise.
+std::vector<DrumTrackSpec> heldOutDrumTrackSpecs();
 
 /// Writes `track` as a 16-bit PCM WAV file; throws std::runtime_error naming the file on failure.
 void writeWav(const DrumTrack& track, const std::string& path);

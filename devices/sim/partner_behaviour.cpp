@@ -1,9 +1,9 @@
-#include "devices/partner_behaviour.h"
+#include "devices/sim/partner_behaviour.h"
 
 #include <algorithm>
 
-#include "devices/sim_geometry.h"
-#include "devices/sim_scene_camera.h"
+#include "devices/sim/sim_geometry.h"
+#include "devices/sim/sim_scene_camera.h"
 
 namespace eiha::devices {
 

@@ -1,4 +1,4 @@
-#include "devices/drum_track.h"
+#include "tests/support/drum_track.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +66,22 @@ void writeWav(const DrumTrack& track, const std::string& path) {
   sf_close(file);
   if (written != static_cast<sf_count_t>(track.samples.size()))
     throw std::runtime_error("short write to '" + path + "'");
+}
+
+std::vector<DrumTrackSpec> heldOutDrumTrackSpecs() {
+  DrumTrackSpec fast;
+  fast.seed = 7;
+  fast.duration_s = 40.0;
+  fast.tempoStart_bpm = 100.0;
+  fast.tempoEnd_bpm = 210.0;
+  fast.noiseLevel = 0.01;
+  DrumTrackSpec slow;
+  slow.seed = 11;
+  slow.duration_s = 20.0;
+  slow.tempoStart_bpm = 140.0;
+  slow.tempoEnd_bpm = 90.0;
+  slow.noiseLevel = 0.003;
+  return {fast, slow};
 }
 
 }  // namespace eiha::devices

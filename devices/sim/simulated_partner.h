@@ -9,7 +9,7 @@
 #include "core/random.h"
 #include "core/trial_event.h"
 #include "devices/partner_model.h"
-#include "devices/sim_geometry.h"
+#include "devices/sim/sim_geometry.h"
 
 namespace eiha::devices {
 

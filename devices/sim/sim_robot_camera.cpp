@@ -1,4 +1,4 @@
-#include "devices/sim_robot_camera.h"
+#include "devices/sim/sim_robot_camera.h"
 
 #include <QFile>
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "devices/sim_geometry.h"
+#include "devices/sim/sim_geometry.h"
 
 namespace eiha::devices {
 

@@ -1,4 +1,4 @@
-#include "devices/simulated_icub.h"
+#include "devices/sim/simulated_icub.h"
 
 #include <algorithm>
 #include <cmath>

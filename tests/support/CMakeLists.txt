@@ -1,0 +1,10 @@
+# eiha_test_support: what only the tests and benchmarks need, kept out of the
+# workbench's libraries: the reference information distance, drum tracks
+# synthesised from real samples, onset scoring.
+add_library(eiha_test_support STATIC
+  drum_track.cpp drum_track.h
+  onset_scoring.cpp onset_scoring.h
+  reference_distance.cpp reference_distance.h)
+target_include_directories(eiha_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eiha_test_support PUBLIC eiha_devices PRIVATE PkgConfig::SNDFILE)
+eiha_set_warnings(eiha_test_support)
