@@ -35,6 +35,7 @@
 #include "app/workbench/trial_controls.h"
 #include "app/workbench/trial_setup_panel.h"
 #include "core/sensor_layout.h"
+#include "devices/face_detector.h"
 #include "tests/support/drum_track.h"
 #include "sessions/database.h"
 #include "sessions/event_dao.h"
@@ -227,10 +228,28 @@ TEST_F(WorkbenchDevices, CameraFileAndDrumFileFeedTheTrial) {
     faceByVideoFrame[bestIndex] = frame.raw[face] == 1.0;
   }
   EXPECT_GE(cameraFrames, static_cast<int>(frames.size()) - 10);  // live within the first second
-  const auto withFace = std::count_if(faceByVideoFrame.begin(), faceByVideoFrame.end(),
-                                      [](const auto& entry) { return entry.second; });
-  EXPECT_GE(withFace * 10, static_cast<long>(faceByVideoFrame.size()) * 9)
-      << withFace << " of " << faceByVideoFrame.size() << " video frames";
+  // Which of those video frames hold a face, found independently: the detector alone on
+  // each frame, searched whole (the camera's region search falls back to a whole search,
+  // so it finds at least these). Megamind has a run of hard frames (about 98-116) where
+  // it misses, and which frames a trial sees depends on the load.
+  std::map<size_t, bool> faceFoundAlone;
+  {
+    eiha::devices::FaceDetector detector(eiha::devices::fastFaceDetectorConfig());
+    cv::VideoCapture again(kVideo.toStdString());
+    cv::Mat bgr;
+    for (size_t index = 0; again.read(bgr); ++index)
+      if (faceByVideoFrame.count(index)) faceFoundAlone[index] = !detector.detect(bgr).empty();
+  }
+  int expectedFaces = 0, foundFaces = 0;
+  for (const auto& [index, found] : faceByVideoFrame) {
+    if (!faceFoundAlone[index]) continue;
+    ++expectedFaces;
+    if (found) ++foundFaces;
+  }
+  EXPECT_GE(expectedFaces * 10, static_cast<int>(faceByVideoFrame.size()) * 7)
+      << expectedFaces << " of " << faceByVideoFrame.size() << " video frames hold a face";
+  EXPECT_GE(foundFaces * 10, expectedFaces * 9)
+      << "face_detected in " << foundFaces << " of the " << expectedFaces << " video frames holding a face";
 
   // The file's beats, at the track's hit times (trial time = file time), up to the end.
   const int64_t end_ms = frames.back().t_ms;

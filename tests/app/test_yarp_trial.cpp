@@ -141,6 +141,7 @@ class SevenHundredMillisecondBody : public eiha::devices::RobotBody {
 TEST_F(YarpTrialTest, TheTrialsActionEndsAreTheRealRobotsAndTheSimulatedOnesAreKeptApart) {
   TrialRunnerConfig config;
   config.timeLimit_s = 4.0;
+  config.robotProfile = "fast";  // simulated actions shorter than the real body's 700 ms
   config.stopWhenBothLearned = false;
   config.realTime = true;
   config.robotBody = std::make_shared<SevenHundredMillisecondBody>();
