@@ -5,10 +5,11 @@
 #include <stdexcept>
 
 #include "core/analysis/coded_turns.h"
-#include "core/analysis/interim_proposed_turns.h"
+#include "core/analysis/proposed_turns.h"
 #include "core/analysis/interaction_log.h"
 #include "core/analysis/turn_analysis.h"
 #include "sessions/annotation_dao.h"
+#include "sessions/coding_dao.h"
 #include "sessions/database.h"
 #include "sessions/event_dao.h"
 #include "sessions/trial_dao.h"
@@ -120,8 +121,16 @@ std::string ResultsSource::description(int64_t tolerance_ms) const {
   return {};
 }
 
+/// The turns Code mode proposes for a trial (sessions::CodingDao::proposedTurns), as coded events.
+std::vector<core::LabelledInterval> proposedEvents(sessions::Database& db, int64_t trialId) {
+  std::vector<core::LabelledInterval> events;
+  for (const core::ProposedTurn& turn : sessions::CodingDao(db).proposedTurns(trialId))
+    events.push_back({turn.label, turn.start_ms, turn.end_ms});
+  return events;
+}
+
 std::vector<core::LabelledInterval> codedEvents(sessions::Database& db, int64_t trialId, const std::string& coder) {
-  if (coder == kProposedCoder) return core::interimProposedTurns(trialLog(db, trialId));
+  if (coder == kProposedCoder) return proposedEvents(db, trialId);
   return annotationsOf(db, trialId, coder);
 }
 
@@ -152,7 +161,7 @@ StudyReport buildStudyReport(sessions::Database& db, const ResultsRequest& reque
         row = rowFromLogs(trialLog(db, trial.id));
         break;
       case ResultsSource::Kind::Proposed:
-        row = rowFromCoding(core::interimProposedTurns(trialLog(db, trial.id)));
+        row = rowFromCoding(proposedEvents(db, trial.id));
         break;
       case ResultsSource::Kind::Coder: {
         const auto events = annotationsOf(db, trial.id, source.coderA);

@@ -270,8 +270,17 @@ TEST(ResultsSimulated, ExperimentDatabaseFromTheLogs) {
       EXPECT_EQ(row->behaviours[b].robotTurns, trial.outcomes[b].robotTurns);
     }
   }
+  // The turns Code mode proposes, taken as coded, give the logs' verdict trial by trial.
   request.source = ResultsSource::parse("proposed");
-  EXPECT_EQ(app::buildStudyReport(db, request).results.trials.size(), 3u);
+  const app::StudyReport proposed = app::buildStudyReport(db, request);
+  ASSERT_EQ(proposed.results.trials.size(), 3u);
+  for (const auto& row : proposed.results.trials) {
+    const auto fromLogs = std::find_if(logs.results.trials.begin(), logs.results.trials.end(),
+                                       [&](const core::TrialResultRow& r) { return r.trialId == row.trialId; });
+    ASSERT_NE(fromLogs, logs.results.trials.end());
+    for (int b = 0; b < core::kBehaviourCount; ++b)
+      EXPECT_EQ(row.behaviours[b].learned, fromLogs->behaviours[b].learned) << "trial " << row.trialId << " " << b;
+  }
 }
 
 // The command line on the study: the table, the CSV pair and the plots as PNG and PDF.

@@ -4,47 +4,9 @@
 
 #include <cmath>
 
-#include "core/analysis/interim_proposed_turns.h"
 #include "core/analysis/study_results.h"
 
 using namespace eiha::core;
-
-namespace {
-
-RobotActionRecord act(ActionId a, int64_t start, int64_t end) { return {a, start, end}; }
-
-// Robot: a peek-a-boo turn (hide-face, home) 0-2 s, a no-op, a wave 3-4 s
-// (breaks runs: other robot action), a stray home 4-5 s (a rest), a drumming
-// turn 5-8 s (start-drum, two hits, arm down), then a hide-face 9-10 s left
-// unfinished at the end (not proposed, as analyseTurns does not count it).
-InteractionLog sampleLog() {
-  InteractionLog log;
-  log.actions = {act(ActionId::HideFace, 0, 1000),     act(ActionId::Home, 1000, 2000),
-                 act(ActionId::NoOp, 2000, 2500),      act(ActionId::RightArmWave, 3000, 4000),
-                 act(ActionId::Home, 4000, 5000),      act(ActionId::StartDrum, 5000, 6000),
-                 act(ActionId::DrumHit, 6000, 6500),   act(ActionId::DrumHit, 6500, 7000),
-                 act(ActionId::RightArmDown, 7000, 8000), act(ActionId::HideFace, 9000, 10000),
-                 act(ActionId::NoOp, 10000, 10500)};
-  log.humanTurns = {{Behaviour::Peekaboo, 2100, 3000}, {Behaviour::Drumming, 8100, 9000}};
-  return log;
-}
-
-}  // namespace
-
-TEST(InterimProposedTurns, TurnsOtherActionsAndHumanTurnsByHand) {
-  const auto events = interimProposedTurns(sampleLog());
-  EXPECT_EQ(events, (std::vector<LabelledInterval>{{"robot peek-a-boo turn", 0, 2000},
-                                                   {"human peek-a-boo turn", 2100, 3000},
-                                                   {"other robot action", 3000, 4000},
-                                                   {"robot drumming turn", 5000, 8000},
-                                                   {"human drumming turn", 8100, 9000}}));
-  // Without the rest rule the stray home is an other robot action too.
-  TurnCriterion strict;
-  strict.strayHomeIsRest = false;
-  const auto strictEvents = interimProposedTurns(sampleLog(), strict);
-  ASSERT_EQ(strictEvents.size(), 6u);
-  EXPECT_EQ(strictEvents[3], (LabelledInterval{"other robot action", 4000, 5000}));
-}
 
 TEST(StudyResults, ReferenceFirstThenThePapersOrderThenByName) {
   auto row = [](int64_t id, const char* condition, bool learned, double time) {
