@@ -1,5 +1,5 @@
-// eiha submit: an experiment as a Slurm job array (one shard per task) plus a
-// merge job that runs when every shard has succeeded.
+// eiha submit: an experiment or a sweep as a Slurm job array (one shard per
+// task) plus a merge job that runs when every shard has succeeded.
 
 #include <algorithm>
 #include <filesystem>
@@ -18,9 +18,43 @@ namespace {
 
 const char* kUsage =
     "Usage: eiha submit --slurm [--shards 4] [--array-limit K] [--dir DIR] [--sbatch OPTION]...\n"
-    "                   -- experiment [experiment options] --db OUT.sqlite";
+    "                   -- experiment|sweep [its options] --db OUT.sqlite";
 
 std::string absolute(const std::string& path) { return QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString(); }
+
+/// A condition or base that names a parameter file rather than a preset (as loadPreset tells them apart).
+bool isParameterFile(const std::string& text) {
+  return text.find('/') != std::string::npos || (text.size() > 5 && text.compare(text.size() - 5, 5, ".json") == 0);
+}
+
+/// `value` with every comma-separated parameter file made absolute (presets stay as they are).
+std::string withAbsoluteFiles(const std::string& value) {
+  std::string out;
+  for (const std::string& item : splitList(value))
+    out += (out.empty() ? "" : ",") + (isParameterFile(item) ? absolute(item) : item);
+  return out;
+}
+
+/// The jobs may start in another directory: every path the command line names is made absolute
+/// (--db, --csv, --png, --diagnostics, and parameter files in --conditions and --base).
+void makePathsAbsolute(std::vector<std::string>& args) {
+  auto converted = [](const std::string& option, const std::string& value) {
+    return option == "--conditions" || option == "--base" ? withAbsoluteFiles(value) : absolute(value);
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    for (const std::string option : {"--db", "--csv", "--png", "--diagnostics", "--conditions", "--base"}) {
+      if (args[i] == option && i + 1 < args.size()) {
+        ++i;
+        args[i] = converted(option, args[i]);
+        break;
+      }
+      if (args[i].rfind(option + "=", 0) == 0) {
+        args[i] = option + "=" + converted(option, args[i].substr(option.size() + 1));
+        break;
+      }
+    }
+  }
+}
 
 int submitCommand(const std::vector<std::string>& args) {
   const auto separator = std::find(args.begin(), args.end(), std::string("--"));
@@ -33,14 +67,12 @@ int submitCommand(const std::vector<std::string>& args) {
   if (!options.parse(std::vector<std::string>(args.begin(), separator), kUsage)) return 0;
   if (!options.has("slurm")) throw UsageError(std::string("--slurm is required\n") + kUsage);
   if (separator == args.end() || separator + 1 == args.end())
-    throw UsageError(std::string("give the experiment after --\n") + kUsage);
+    throw UsageError(std::string("give the experiment or sweep after --\n") + kUsage);
 
   app::SlurmSubmission submission;
   submission.eiha = std::filesystem::read_symlink("/proc/self/exe").string();
   submission.experimentArgs.assign(separator + 1, args.end());
-  // The jobs may start in another directory: every path they use is absolute.
-  for (size_t i = 0; i + 1 < submission.experimentArgs.size(); ++i)
-    if (submission.experimentArgs[i] == "--db") submission.experimentArgs[i + 1] = absolute(submission.experimentArgs[i + 1]);
+  makePathsAbsolute(submission.experimentArgs);
   const std::string merged = app::mergedDatabaseOf(submission.experimentArgs);
   submission.shards = options.getInt("shards");
   submission.arrayLimit = options.getInt("array-limit");
@@ -57,7 +89,8 @@ int submitCommand(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration kRegistration{
-    {"submit", "run an experiment on a Slurm cluster: one shard per array task, then a merge job", submitCommand}};
+    {"submit", "run an experiment or a sweep on a Slurm cluster: one shard per array task, then a merge job",
+     submitCommand}};
 
 }  // namespace
 }  // namespace eiha::cli

@@ -19,7 +19,20 @@ namespace {
 const char* kUsage =
     "Usage: eiha sweep --parameter KEY --values V1,V2,... [--base stm|truncated|none|FILE.json] [--trials 30]\n"
     "                  [--minutes 10] [--seed S] [--jobs J] [--partner teacher|naive] [--robot icub|fast]\n"
-    "                  [--csv FILE] [--png FILE]";
+    "                  [--db FILE] [--shard I/N] [--csv FILE] [--png FILE]\n"
+    "       eiha sweep --from-db FILE [--parameter KEY] [--csv FILE] [--png FILE]";
+
+/// The table on stdout, and the CSV and plot when asked for (the plot needs the QApplication).
+void writeSweep(const eiha::app::SweepResults& results, const Options& options) {
+  std::cout << eiha::app::formatSweepTable(results);
+  if (const auto csv = options.optional("csv")) {
+    std::ofstream file(*csv);
+    if (!file) throw std::runtime_error("cannot write " + *csv);
+    file << eiha::app::sweepCsv(results);
+    if (!file) throw std::runtime_error("cannot write " + *csv);
+  }
+  if (const auto png = options.optional("png")) eiha::app::saveSweepPlot(results, QString::fromStdString(*png));
+}
 
 int sweepCommand(const std::vector<std::string>& args) {
   Options options;
@@ -28,9 +41,28 @@ int sweepCommand(const std::vector<std::string>& args) {
       .value("base", "preset or JSON file the parameter is changed in", "stm");
   const RunOptionSet shared{false, false, "30"};
   declareRunOptions(options, shared);
-  options.value("csv", "write the table as CSV (one row per value) to this file")
+  options.value("db", "record every trial into this study database (condition KEY=VALUE, the sweep in its notes)")
+      .value("shard",
+             "run only part I of N of the value-major trial list (same seeds as the whole sweep); merge "
+             "with eiha merge, print with --from-db")
+      .value("from-db",
+             "print the tables of the sweep recorded in this database (a whole run or merged shards) "
+             "instead of running one")
+      .value("csv", "write the table as CSV (one row per value) to this file")
       .value("png", "plot success % of both games against the value into this PNG file");
   if (!options.parse(args, kUsage)) return 0;
+  const std::unique_ptr<QApplication> application = options.has("png") ? app::plotApplication() : nullptr;
+
+  if (const auto recorded = options.optional("from-db")) {
+    for (const char* running :
+         {"values", "base", "trials", "minutes", "seed", "jobs", "partner", "robot", "db", "shard"})
+      if (options.has(running))
+        throw UsageError(std::string("--from-db prints a recorded sweep: --") + running + " does not go with it");
+    const eiha::app::SweepResults results = eiha::app::sweepFromDatabase(*recorded, options.optional("parameter"));
+    std::cerr << eiha::app::missingSweepTrials(results);
+    writeSweep(results, options);
+    return 0;
+  }
 
   eiha::app::SweepConfig config;
   config.parameter = options.get("parameter");
@@ -44,19 +76,18 @@ int sweepCommand(const std::vector<std::string>& args) {
   config.jobs = run.jobs;
   config.partner = run.partner;
   config.robotProfile = run.robotProfile;
-  const std::optional<std::string> png = options.optional("png");
-  const std::unique_ptr<QApplication> application = png ? app::plotApplication() : nullptr;
+  config.dbPath = options.optional("db").value_or("");
+  if (const auto shard = options.optional("shard")) {
+    try {
+      config.shard = eiha::app::TrialShard::parse(*shard);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--shard: ") + e.what());
+    }
+  }
   config.progress = printTrialProgress;
 
   const eiha::app::SweepResults results = eiha::app::runSweep(config);
-  std::cout << eiha::app::formatSweepTable(results);
-  if (const auto csv = options.optional("csv")) {
-    std::ofstream file(*csv);
-    if (!file) throw std::runtime_error("cannot write " + *csv);
-    file << eiha::app::sweepCsv(results);
-    if (!file) throw std::runtime_error("cannot write " + *csv);
-  }
-  if (png) eiha::app::saveSweepPlot(results, QString::fromStdString(*png));
+  writeSweep(results, options);
   std::cerr << "wall time " << results.experiment.wall_s << " s\n";
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "app/runtime/parameters_json.h"
@@ -63,13 +64,18 @@ ExperimentResults runExperiment(const ExperimentConfig& config) {
   results.config = config;
   std::vector<TrialRunnerConfig> configs;
   std::vector<int> indices;  // of each trial within its condition
-  for (const std::string& condition : config.conditions) {
+  if (!config.conditionLabels.empty() && config.conditionLabels.size() != config.conditions.size())
+    throw std::invalid_argument("experiment: " + std::to_string(config.conditionLabels.size()) + " labels for " +
+                                std::to_string(config.conditions.size()) + " conditions");
+  for (size_t k = 0; k < config.conditions.size(); ++k) {
+    const std::string& condition = config.conditions[k];
     for (int i = 0; i < config.trials; ++i) {
       TrialRunnerConfig c = trialConfigFor(condition, eiha::core::deriveSeed(config.seed, static_cast<uint64_t>(i)),
                                               config.minutes, config.perception);
       c.partner = config.partner;
       c.robotProfile = config.robotProfile;
-      c.condition = condition;
+      c.condition = config.conditionLabels.empty() ? condition : config.conditionLabels[k];
+      if (config.notes) c.notes = config.notes(k, i);
       configs.push_back(std::move(c));
       indices.push_back(i);
     }

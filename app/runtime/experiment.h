@@ -26,6 +26,11 @@ struct ExperimentConfig {
   std::string robotProfile = "icub";               ///< robot timing profile (TrialRunnerConfig)
   /// Run only this part of the condition-major trial list (same seeds as the whole run).
   TrialShard shard;
+  /// What each condition is recorded as (the trial row's condition and TrialResult::condition),
+  /// in the order of `conditions`; empty = the condition texts themselves.
+  std::vector<std::string> conditionLabels;
+  /// The notes recorded with trial `trial` of condition `condition` (index into `conditions`); unset = none.
+  std::function<std::string(size_t condition, int trial)> notes;
   /// Attach a DiagnosticsObserver to every trial (TrialResult::diagnostics).
   bool diagnostics = false;
   /// Called after each trial with (done, total), from the worker thread that finished it, serialised.

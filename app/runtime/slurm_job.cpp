@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QStringList>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,18 +23,40 @@ std::string shardPath(const SlurmSubmission& s, const std::string& index) {
   return s.directory + "/shard-" + index + ".sqlite";
 }
 
-/// The experiment arguments without --db and its value.
-std::vector<std::string> withoutDb(const std::vector<std::string>& args) {
+/// The value of option `name` (`--name VALUE` or `--name=VALUE`) in the arguments, if there.
+std::optional<std::string> optionValue(const std::vector<std::string>& args, const std::string& name) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == name && i + 1 < args.size()) return args[i + 1];
+    if (args[i].rfind(name + "=", 0) == 0) return args[i].substr(name.size() + 1);
+  }
+  return std::nullopt;
+}
+
+/// The arguments without the given options and their values.
+std::vector<std::string> without(const std::vector<std::string>& args, const std::vector<std::string>& names) {
   std::vector<std::string> out;
   for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--db") {
-      ++i;
-      continue;
+    bool dropped = false;
+    for (const std::string& name : names) {
+      if (args[i] == name) {
+        ++i;
+        dropped = true;
+      } else if (args[i].rfind(name + "=", 0) == 0) {
+        dropped = true;
+      }
+      if (dropped) break;
     }
-    if (args[i].rfind("--db=", 0) == 0) continue;
-    out.push_back(args[i]);
+    if (!dropped) out.push_back(args[i]);
   }
   return out;
+}
+
+bool isSweep(const SlurmSubmission& s) { return !s.experimentArgs.empty() && s.experimentArgs.front() == "sweep"; }
+
+/// What a shard does not get: its own --db, and a sweep's table files (the merge job writes those).
+std::vector<std::string> shardArgs(const SlurmSubmission& s) {
+  return without(s.experimentArgs,
+                 isSweep(s) ? std::vector<std::string>{"--db", "--csv", "--png"} : std::vector<std::string>{"--db"});
 }
 
 std::string header(const std::string& name, const std::string& log) {
@@ -79,11 +102,9 @@ void writeFile(const std::string& path, const std::string& text) {
 }  // namespace
 
 std::string mergedDatabaseOf(const std::vector<std::string>& args) {
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--db" && i + 1 < args.size()) return args[i + 1];
-    if (args[i].rfind("--db=", 0) == 0) return args[i].substr(5);
-  }
-  throw std::runtime_error("the experiment needs --db OUT.sqlite: the shards are merged into it");
+  if (const auto db = optionValue(args, "--db")) return *db;
+  const std::string command = args.empty() ? std::string("experiment") : args.front();
+  throw std::runtime_error("the " + command + " needs --db OUT.sqlite: the shards are merged into it");
 }
 
 std::string shardArrayScript(const SlurmSubmission& s) {
@@ -91,22 +112,34 @@ std::string shardArrayScript(const SlurmSubmission& s) {
   script += "#SBATCH --array=1-" + std::to_string(s.shards) +
             (s.arrayLimit > 0 ? "%" + std::to_string(s.arrayLimit) : std::string()) + "\n";
   script += "set -euo pipefail\nexec " + quoted(s.eiha);
-  for (const std::string& a : withoutDb(s.experimentArgs)) script += " " + quoted(a);
+  for (const std::string& a : shardArgs(s)) script += " " + quoted(a);
   script += " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(s.shards) + "\" --db " +
             quoted(s.directory + "/shard-") + "\"${SLURM_ARRAY_TASK_ID}\".sqlite\n";
   return script;
 }
 
 std::string mergeScript(const SlurmSubmission& s) {
-  std::string script = header("eiha-merge", s.directory + "/merge.log") + "set -euo pipefail\nexec " + quoted(s.eiha) +
-                       " merge " + quoted(mergedDatabaseOf(s.experimentArgs));
+  const std::string merged = mergedDatabaseOf(s.experimentArgs);
+  std::string script = header("eiha-merge", s.directory + "/merge.log") + "set -euo pipefail\n" +
+                       (isSweep(s) ? "" : "exec ") + quoted(s.eiha) + " merge " + quoted(merged);
   for (int i = 1; i <= s.shards; ++i) script += " " + quoted(shardPath(s, std::to_string(i)));
-  return script + "\n";
+  script += "\n";
+  if (isSweep(s)) {
+    script += "exec " + quoted(s.eiha) + " sweep --from-db " + quoted(merged);
+    for (const char* name : {"--parameter", "--csv", "--png"})
+      if (const auto value = optionValue(s.experimentArgs, name))
+        script += std::string(" ") + name + " " + quoted(*value);
+    script += "\n";
+  }
+  return script;
 }
 
 SubmittedJobs submitToSlurm(const SlurmSubmission& s) {
-  if (s.experimentArgs.empty() || s.experimentArgs.front() != "experiment")
-    throw std::runtime_error("only `eiha experiment` can be submitted (its shards are merged through --db)");
+  if (s.experimentArgs.empty() || (s.experimentArgs.front() != "experiment" && !isSweep(s)))
+    throw std::runtime_error(
+        "only `eiha experiment` and `eiha sweep` can be submitted (their shards are merged "
+        "through --db), not `" +
+        (s.experimentArgs.empty() ? std::string() : s.experimentArgs.front()) + "`");
   if (s.shards < 1) throw std::runtime_error("--shards must be >= 1");
   if (!QDir().mkpath(QString::fromStdString(s.directory))) throw std::runtime_error("cannot create " + s.directory);
   const std::string arrayPath = s.directory + "/shards.sbatch", mergePath = s.directory + "/merge.sbatch";

@@ -5,13 +5,15 @@
 
 namespace eiha::app {
 
-/// An experiment submitted to Slurm: a job array of one `eiha experiment
-/// --shard I/N` per task, each into its own database, and a merge job that
-/// runs once every task has succeeded (afterok) and merges the shards into the
-/// experiment's --db.
+/// An experiment or sweep submitted to Slurm: a job array of one `eiha
+/// experiment|sweep ... --shard I/N` per task, each into its own database, and a
+/// merge job that runs once every task has succeeded (afterok) and merges the
+/// shards into the command's --db. A sweep's merge job then prints the sweep's
+/// tables from the merged database (`eiha sweep --from-db OUT`, with the sweep's
+/// --csv and --png, which the shards do not get).
 struct SlurmSubmission {
   std::string eiha;                       ///< absolute path of the eiha binary the jobs run
-  std::vector<std::string> experimentArgs;  ///< after `eiha`: "experiment" and its options, including --db OUT
+  std::vector<std::string> experimentArgs;  ///< after `eiha`: "experiment" or "sweep", its options, --db OUT
   int shards = 4;                         ///< array tasks
   int arrayLimit = 0;                     ///< at most this many tasks at once (0 = no limit)
   std::string directory;                  ///< job scripts, shard databases, logs and jobs.txt go here
@@ -28,7 +30,7 @@ struct SubmittedJobs {
 std::string shardArrayScript(const SlurmSubmission& submission);
 /// The merge job script.
 std::string mergeScript(const SlurmSubmission& submission);
-/// The --db value of the experiment arguments; throws std::runtime_error when there is none.
+/// The --db value of the experiment or sweep arguments; throws std::runtime_error when there is none.
 std::string mergedDatabaseOf(const std::vector<std::string>& experimentArgs);
 
 /// Writes both scripts into the directory, submits them with sbatch (the merge

@@ -26,6 +26,12 @@ struct SweepConfig {
   int jobs = 1;                     ///< worker threads
   eiha::devices::SimulatedPartnerConfig partner;
   std::string robotProfile = "icub";
+  /// Record every trial into this study database ("" = none), under the condition
+  /// sweepCondition(parameter, value) with sweepTrialNotes() as its notes.
+  std::string dbPath;
+  /// Run only this part of the value-major trial list (value 1's trials 0..trials-1,
+  /// then value 2's, ...), with the same seeds as the whole sweep.
+  TrialShard shard;
   /// Called after each trial with (done, total) (ExperimentConfig::progress).
   std::function<void(int done, int total)> progress;
 };
@@ -40,10 +46,12 @@ struct SweepPoint {
 };
 
 /// A sweep's results: one point per value, plus the underlying experiment
-/// (its conditions are the temporary parameter files, in value order).
+/// (its conditions are sweepCondition() of each value, in value order).
 struct SweepResults {
   SweepConfig config;
   std::vector<SweepPoint> points;
+  /// The trials, value-major; from a database only their condition, trial, seed,
+  /// status, outcome, trial id and parameters are filled in.
   ExperimentResults experiment;
 };
 
@@ -55,9 +63,30 @@ struct SweepResults {
 eiha::core::EngineParameters withParameter(const eiha::core::EngineParameters& base, const std::string& key,
                                            const std::string& valueText);
 
-/// Runs the sweep (parameter files in a temporary directory, removed afterwards).
-/// Throws std::runtime_error for a bad parameter, value or base preset (before any trial runs).
+/// Runs the sweep (parameter files in a temporary directory, removed afterwards), or
+/// its config.shard part. Throws std::runtime_error for a bad parameter, value or
+/// base preset or a value given twice (before any trial runs).
 SweepResults runSweep(const SweepConfig& config);
+
+/// The condition a recorded sweep trial carries: "KEY=VALUE", e.g. "stm.mem_length_s=2.5"
+/// (so `eiha results` groups the trials by value).
+std::string sweepCondition(const std::string& parameter, const std::string& value);
+/// The notes a recorded sweep trial carries, one JSON object that names the sweep and
+/// the trial's place in it: {"sweep": {"parameter", "values" (all, in order), "value",
+/// "value_index" (0-based), "trial" (0-based, seed deriveSeed(seed, trial)), "trials"
+/// (per value), "base", "minutes", "seed" (decimal text)}}.
+std::string sweepTrialNotes(const SweepConfig& config, size_t valueIndex, int trial);
+
+/// The sweep recorded in a study database (a whole run's, or merged shards'): every
+/// ended trial whose notes are sweepTrialNotes(), in value order and trial order, so
+/// formatSweepTable / sweepCsv print what the run printed. `parameter` picks one sweep
+/// when the database holds several. Values without (all their) trials keep fewer trials.
+/// Throws std::runtime_error naming the file when it is missing, or holds no such
+/// sweep, several sweeps, or a trial twice.
+SweepResults sweepFromDatabase(const std::string& dbPath, const std::optional<std::string>& parameter = {});
+/// One line per value with fewer trials than the sweep has per value ("" when none),
+/// e.g. "value 2.5: 1 of 2 trials recorded".
+std::string missingSweepTrials(const SweepResults& results);
 
 /// The table: value, peek-a-boo learned/trials and %, drumming learned/trials and %,
 /// mean (SD) learning time of the successful trials per game.

@@ -1,4 +1,5 @@
-// Parameter sweeps: one dotted parameter replaced, every value one condition, table, CSV and plot.
+// Parameter sweeps: one dotted parameter replaced, every value one condition, table, CSV and plot;
+// recorded into a study database, sharded, and read back from the (merged) database.
 #include <gtest/gtest.h>
 
 #include <QFile>
@@ -12,6 +13,9 @@
 
 #include "app/runtime/parameters_json.h"
 #include "app/runtime/sweep.h"
+#include "sessions/database.h"
+#include "sessions/study_merge.h"
+#include "sessions/trial_dao.h"
 
 using namespace eiha::app;
 
@@ -45,6 +49,25 @@ bool isPng(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) return false;
   return file.size() > 0 && file.read(8) == QByteArray("\x89PNG\r\n\x1a\n", 8);
+}
+
+/// 2 values (stm.mem_length_s 1, 2.5) x 2 trials x 1.5 min (one of the two learns peek-a-boo), seed 7,
+/// recorded into `db` ("" = not recorded).
+SweepConfig smallSweep(const std::string& db) {
+  SweepConfig config;
+  config.parameter = "stm.mem_length_s";
+  config.values = {"1", "2.5"};
+  config.trials = 2;
+  config.minutes = 1.5;
+  config.seed = 7;
+  config.dbPath = db;
+  return config;
+}
+
+/// What a trial gave, as one text: the fields a run and a database both have.
+std::string trialText(const TrialResult& t) {
+  return t.condition + "|" + std::to_string(t.trial) + "|" + std::to_string(t.seed) + "|" + t.status + "|" +
+         t.outcomeJson + "|" + std::to_string(t.steps) + "|" + t.parametersJson;
 }
 
 }  // namespace
@@ -91,12 +114,9 @@ TEST(Sweep, UnknownKeysAndBadValuesAreNamed) {
 
 // 2 values x 1 trial x 0.3 min.
 TEST(Sweep, TinySweepRunsEveryValueWithTheSameSeeds) {
-  SweepConfig config;
-  config.parameter = "stm.mem_length_s";
-  config.values = {"1", "2.5"};
+  SweepConfig config = smallSweep("");
   config.trials = 1;
   config.minutes = 0.3;
-  config.seed = 7;
   const SweepResults results = runSweep(config);
 
   ASSERT_EQ(results.points.size(), 2u);
@@ -193,4 +213,126 @@ TEST(Sweep, SweepCommandPlotsWithoutADisplay) {
   ASSERT_TRUE(process.waitForFinished(20000));
   EXPECT_EQ(process.exitCode(), 1);
   EXPECT_NE(process.readAllStandardError().toStdString().find("unknown parameter 'stm.nope'"), std::string::npos);
+}
+
+// The sweep whole, recorded, and as 3 shards merged: 4 trials in 3 parts
+// [4*0/3, 4*1/3) = [0, 1), [1, 2), [2, 4).
+TEST(SweepDatabase, ShardsMergedGiveTheWholeSweepsTablesTrialByTrial) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const std::string wholeDb = dir.filePath("whole.sqlite").toStdString();
+  const SweepResults whole = runSweep(smallSweep(wholeDb));
+  ASSERT_EQ(whole.experiment.trials.size(), 4u);
+  ASSERT_EQ(whole.points.size(), 2u);
+  EXPECT_GT(whole.points[0].learned[0] + whole.points[1].learned[0], 0) << "the tables compared have learning times";
+
+  // Every trial records its value and its place in the sweep (written out by hand).
+  eiha::sessions::Database database;
+  database.openOrThrow(wholeDb);
+  const std::vector<eiha::sessions::TrialRow> rows = eiha::sessions::TrialDao(database.connection()).all();
+  ASSERT_EQ(rows.size(), 4u);
+  const char* conditions[] = {"stm.mem_length_s=1", "stm.mem_length_s=1", "stm.mem_length_s=2.5",
+                              "stm.mem_length_s=2.5"};
+  const char* notes[] = {
+      R"({"sweep":{"base":"stm","minutes":1.5,"parameter":"stm.mem_length_s","seed":"7","trial":0,"trials":2,"value":"1","value_index":0,"values":["1","2.5"]}})",
+      R"({"sweep":{"base":"stm","minutes":1.5,"parameter":"stm.mem_length_s","seed":"7","trial":1,"trials":2,"value":"1","value_index":0,"values":["1","2.5"]}})",
+      R"({"sweep":{"base":"stm","minutes":1.5,"parameter":"stm.mem_length_s","seed":"7","trial":0,"trials":2,"value":"2.5","value_index":1,"values":["1","2.5"]}})",
+      R"({"sweep":{"base":"stm","minutes":1.5,"parameter":"stm.mem_length_s","seed":"7","trial":1,"trials":2,"value":"2.5","value_index":1,"values":["1","2.5"]}})"};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(rows[i].condition, conditions[i]) << "trial " << i + 1;
+    EXPECT_EQ(rows[i].notes, notes[i]) << "trial " << i + 1;
+    EXPECT_EQ(rows[i].seed, eiha::core::deriveSeed(7, i % 2)) << "trial " << i + 1;
+    EXPECT_EQ(rows[i].status, "complete");
+    EXPECT_EQ(whole.experiment.trials[i].condition, conditions[i]);
+    EXPECT_EQ(whole.experiment.trials[i].trialId, rows[i].id);
+  }
+  database.close();
+
+  const size_t expectedSizes[] = {1, 1, 2};
+  std::vector<std::string> shardTrials;
+  eiha::sessions::Database merged;
+  merged.openOrThrow(dir.filePath("merged.sqlite").toStdString());
+  for (int i = 1; i <= 3; ++i) {
+    const std::string shardDb = dir.filePath(QStringLiteral("shard-%1.sqlite").arg(i)).toStdString();
+    SweepConfig config = smallSweep(shardDb);
+    config.shard = TrialShard::parse(std::to_string(i) + "/3");
+    const SweepResults shard = runSweep(config);
+    ASSERT_EQ(shard.experiment.trials.size(), expectedSizes[i - 1]) << "shard " << i;
+    for (const TrialResult& t : shard.experiment.trials) shardTrials.push_back(trialText(t));
+    EXPECT_EQ(
+        lines(formatSweepTable(shard))[0],
+        "Sweep of stm.mem_length_s (base stm): 2 trials per value, 1.5 min, seed 7, shard " + std::to_string(i) + "/3");
+    EXPECT_EQ(eiha::sessions::mergeStudy(merged, shardDb).copied, static_cast<int>(expectedSizes[i - 1]));
+  }
+  merged.close();
+
+  // The shards ran the whole sweep's trials, in its order.
+  ASSERT_EQ(shardTrials.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) EXPECT_EQ(shardTrials[i], trialText(whole.experiment.trials[i])) << "trial " << i + 1;
+
+  for (const std::string& db : {dir.filePath("merged.sqlite").toStdString(), wholeDb}) {
+    const SweepResults recorded = sweepFromDatabase(db);
+    ASSERT_EQ(recorded.experiment.trials.size(), 4u) << db;
+    for (size_t i = 0; i < 4; ++i)
+      EXPECT_EQ(trialText(recorded.experiment.trials[i]), trialText(whole.experiment.trials[i]))
+          << db << " trial " << i + 1;
+    ASSERT_EQ(recorded.points.size(), 2u);
+    for (size_t k = 0; k < 2; ++k) {
+      EXPECT_EQ(recorded.points[k].value, whole.points[k].value);
+      EXPECT_EQ(recorded.points[k].number, whole.points[k].number);
+      EXPECT_EQ(recorded.points[k].trials, 2);
+      EXPECT_EQ(recorded.points[k].learned, whole.points[k].learned);
+      EXPECT_EQ(recorded.points[k].learningTimes_s, whole.points[k].learningTimes_s);
+    }
+    EXPECT_EQ(formatSweepTable(recorded), formatSweepTable(whole)) << db;
+    EXPECT_EQ(sweepCsv(recorded), sweepCsv(whole)) << db;
+    EXPECT_EQ(missingSweepTrials(recorded), "");
+  }
+
+  // One shard alone: the values it lacks are named.
+  const SweepResults third = sweepFromDatabase(dir.filePath("shard-3.sqlite").toStdString());
+  EXPECT_EQ(missingSweepTrials(third), "value 1: 0 of 2 trials recorded\n");
+  EXPECT_EQ(third.points[1].trials, 2);
+}
+
+TEST(SweepDatabase, ADatabaseWithoutOrWithSeveralSweepsIsNamed) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const std::string db = dir.filePath("study.sqlite").toStdString();
+  ExperimentConfig experiment;
+  experiment.conditions = {"stm"};
+  experiment.trials = 1;
+  experiment.minutes = 0.1;
+  experiment.dbPath = db;
+  EXPECT_EQ(errorOf([&] { sweepFromDatabase(db); }), db + ": no such file");
+  EXPECT_FALSE(QFile::exists(QString::fromStdString(db))) << "reading does not create it";
+  runExperiment(experiment);
+  EXPECT_EQ(errorOf([&] { sweepFromDatabase(db); }), db + " holds no ended sweep trials (recorded by eiha sweep --db)");
+
+  SweepConfig one = smallSweep(db);
+  one.values = {"1"};
+  one.trials = 1;
+  one.minutes = 0.1;
+  runSweep(one);
+  SweepConfig other = one;
+  other.parameter = "selector.initial_temperature";
+  other.values = {"3"};
+  runSweep(other);
+  EXPECT_EQ(errorOf([&] { sweepFromDatabase(db); }),
+            db + " holds 2 sweeps (choose one with --parameter):\n"
+                 "  selector.initial_temperature (base stm, 1 values, 1 trials per value, seed 7)\n"
+                 "  stm.mem_length_s (base stm, 1 values, 1 trials per value, seed 7)");
+  const SweepResults picked = sweepFromDatabase(db, std::string("selector.initial_temperature"));
+  ASSERT_EQ(picked.points.size(), 1u);
+  EXPECT_EQ(picked.points[0].value, "3");
+  EXPECT_EQ(picked.experiment.trials.at(0).condition, "selector.initial_temperature=3");
+
+  runSweep(one);  // the same sweep again into the same database
+  const std::string repeated = errorOf([&] { sweepFromDatabase(db, std::string("stm.mem_length_s")); });
+  EXPECT_NE(repeated.find(": trial 0 of value 1 of stm.mem_length_s is there twice (trials 2 and 4)"),
+            std::string::npos)
+      << repeated;
+  SweepConfig twice = smallSweep("");
+  twice.values = {"1", "2", "1"};
+  EXPECT_EQ(errorOf([&] { runSweep(twice); }), "sweep of stm.mem_length_s: value '1' given twice");
 }
