@@ -3,6 +3,7 @@
 // job after them, and the merged database equals the run whole on this machine.
 #include <gtest/gtest.h>
 
+#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <chrono>
@@ -144,4 +145,36 @@ TEST(ClusterSubmit, RefusesACommandWithoutDbOrThatCannotBeSharded) {
   const EihaRun other = runEiha({"submit", "--slurm", "--", "run", "--db", "x.sqlite"});
   EXPECT_EQ(other.exitCode, 1);
   EXPECT_NE(other.err.find("only `eiha experiment` and `eiha sweep` can be submitted"), std::string::npos) << other.err;
+}
+
+// The jobs may start in another folder: the scripts name every path of the command
+// line absolutely. PATH is an empty folder, so sbatch is not found (nothing is
+// submitted anywhere) after the scripts are written.
+TEST(ClusterSubmit, ScriptsNameEveryPathAbsolutely) {
+  if (!QFile::exists(eihaBinary())) GTEST_SKIP() << "eiha not built";
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QByteArray saved = qgetenv("PATH");
+  qputenv("PATH", dir.path().toUtf8());
+  const EihaRun run = runEiha({"submit", "--slurm", "--shards", "2", "--dir", dir.filePath("jobs"), "--", "sweep",
+                               "--parameter", "stm.mem_length_s", "--values", "1", "--base", "rel/base.json", "--db",
+                               "rel/out.sqlite", "--csv=rel/t.csv"});
+  qputenv("PATH", saved);
+  EXPECT_EQ(run.exitCode, 1) << run.out;
+  EXPECT_NE(run.err.find("sbatch could not be started"), std::string::npos) << run.err;
+
+  auto textOf = [](const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll().toStdString() : std::string();
+  };
+  const std::string here = QDir::currentPath().toStdString();
+  const std::string shards = textOf(dir.filePath("jobs/shards.sbatch")),
+                    merge = textOf(dir.filePath("jobs/merge.sbatch"));
+  EXPECT_NE(shards.find("'--base' '" + here + "/rel/base.json'"), std::string::npos) << shards;
+  EXPECT_EQ(shards.find("--csv"), std::string::npos) << "the merge job writes the CSV\n" << shards;
+  EXPECT_NE(merge.find(" merge '" + here + "/rel/out.sqlite' "), std::string::npos) << merge;
+  EXPECT_NE(merge.find(" sweep --from-db '" + here + "/rel/out.sqlite' --parameter 'stm.mem_length_s' --csv '" + here +
+                       "/rel/t.csv'\n"),
+            std::string::npos)
+      << merge;
 }
