@@ -1,5 +1,6 @@
 #include "app/runtime/results_tables.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "app/runtime/text_format.h"
@@ -31,6 +32,10 @@ std::string formatP(const std::optional<double>& p) { return optionalNumber(p, "
 std::string formatStudyReport(const StudyReport& report) {
   const core::StudyResults& r = report.results;
   const std::string& ref = r.options.reference;
+  // The condition column fits the longest name (a sweep's are "KEY=VALUE"), 12 at least.
+  size_t cw = 12;
+  for (const auto& t : r.trials) cw = std::max(cw, t.condition.size() + 2);
+  for (const auto& e : report.excluded) cw = std::max(cw, e.condition.size() + 2);
   std::ostringstream out;
   out << "Results of " << report.databasePath << " from " << report.request.source.text() << ": "
       << report.request.source.description(report.request.consensusTolerance_ms) << "\n";
@@ -39,11 +44,11 @@ std::string formatStudyReport(const StudyReport& report) {
 
   out << "Learning success (3 consecutive robot-human turns). Fisher's exact test against " << ref
       << ": one-sided (H1: " << ref << " learns more often) and two-sided p\n";
-  out << pad("behaviour", 10) << pad("condition", 12) << pad("learned", 9) << pad("percent", 9)
+  out << pad("behaviour", 10) << pad("condition", cw) << pad("learned", 9) << pad("percent", 9)
       << pad("Fisher p one-sided", 20) << "Fisher p two-sided\n";
   for (Behaviour b : kBehaviours)
     for (const auto& s : r.summaries[static_cast<size_t>(b)]) {
-      out << pad(behaviourName(b), 10) << pad(s.condition, 12)
+      out << pad(behaviourName(b), 10) << pad(s.condition, cw)
           << pad(std::to_string(s.successes) + "/" + std::to_string(s.trials), 9) << pad(fmt("%.0f%%", s.percent), 9);
       if (s.fisher)
         out << pad(formatP(s.fisher->greater), 20) << formatP(s.fisher->twoSided) << "\n";
@@ -54,11 +59,11 @@ std::string formatStudyReport(const StudyReport& report) {
   out << "\nLearning time (s), first robot characteristic action / turn to the end of the third consecutive turn;"
          " randomised permutation test of the difference of means against "
       << ref << " (two-sided, " << r.options.permutationSamples << " samples, seed " << r.options.seed << ")\n";
-  out << pad("behaviour", 10) << pad("condition", 12) << pad("mean", 8) << pad("SD", 8) << pad("diff", 9)
+  out << pad("behaviour", 10) << pad("condition", cw) << pad("mean", 8) << pad("SD", 8) << pad("diff", 9)
       << pad("perm. p", 9) << "per trial (X = not learned)\n";
   for (Behaviour b : kBehaviours)
     for (const auto& s : r.summaries[static_cast<size_t>(b)]) {
-      out << pad(behaviourName(b), 10) << pad(s.condition, 12) << pad(optionalNumber(s.meanTime_s), 8)
+      out << pad(behaviourName(b), 10) << pad(s.condition, cw) << pad(optionalNumber(s.meanTime_s), 8)
           << pad(optionalNumber(s.sdTime_s), 8);
       if (s.condition == ref)
         out << pad("", 9) << pad("", 9);
@@ -75,9 +80,9 @@ std::string formatStudyReport(const StudyReport& report) {
     }
 
   out << "\nPer trial\n"
-      << pad("trial", 7) << pad("condition", 12) << pad("human turns", 13) << pad("peekaboo", 24) << "drumming\n";
+      << pad("trial", 7) << pad("condition", cw) << pad("human turns", 13) << pad("peekaboo", 24) << "drumming\n";
   for (const auto& t : r.trials) {
-    out << pad(std::to_string(t.trialId), 7) << pad(t.condition, 12) << pad(std::to_string(t.humanTurns), 13);
+    out << pad(std::to_string(t.trialId), 7) << pad(t.condition, cw) << pad(std::to_string(t.humanTurns), 13);
     for (Behaviour b : kBehaviours) {
       const auto& o = t.behaviours[static_cast<size_t>(b)];
       const std::string cell = (o.learned ? fmt("%.1f s", *o.learningTime_s) : std::string("X")) + " (" +
@@ -89,7 +94,7 @@ std::string formatStudyReport(const StudyReport& report) {
   if (!report.excluded.empty()) {
     out << "\nExcluded\n";
     for (const auto& e : report.excluded)
-      out << pad(std::to_string(e.trialId), 7) << pad(e.condition, 12) << e.reason << "\n";
+      out << pad(std::to_string(e.trialId), 7) << pad(e.condition, cw) << e.reason << "\n";
   }
   return out.str();
 }

@@ -319,3 +319,25 @@ TEST_F(ResultsStudy, ResultsAndAgreementCommands) {
 }
 
 }  // namespace
+
+// A sweep's conditions are long ("KEY=VALUE"): the condition column widens to the
+// longest name, so every row's next column starts where its header does.
+TEST(ResultsTables, TheConditionColumnFitsTheLongestName) {
+  auto row = [](int64_t id, const char* condition) {
+    core::TrialResultRow r;
+    r.trialId = id;
+    r.condition = condition;
+    return r;
+  };
+  app::StudyReport report;
+  report.databasePath = "study.sqlite";
+  core::StudyOptions options;
+  options.reference = "stm.mem_length_s=1";
+  report.results = core::buildStudyResults({row(1, "stm.mem_length_s=1"), row(2, "stm.mem_length_s=12.5")}, options);
+  const std::string text = app::formatStudyReport(report);
+  // The longest name has 21 characters: the column is 23 wide, after the 10 of "behaviour ".
+  const std::string header = "behaviour condition              learned  ";
+  EXPECT_NE(text.find(header), std::string::npos) << text;
+  EXPECT_NE(text.find("peekaboo  stm.mem_length_s=12.5  0/1      "), std::string::npos) << text;
+  EXPECT_NE(text.find("peekaboo  stm.mem_length_s=1     0/1      "), std::string::npos) << text;
+}
