@@ -53,10 +53,22 @@ std::vector<std::string> without(const std::vector<std::string>& args, const std
 
 bool isSweep(const SlurmSubmission& s) { return !s.experimentArgs.empty() && s.experimentArgs.front() == "sweep"; }
 
-/// What a shard does not get: its own --db, and a sweep's table files (the merge job writes those).
+/// What a shard does not get: its own --db, and the table files (the merge job
+/// writes those for the whole run); an experiment's --diagnostics go per shard.
 std::vector<std::string> shardArgs(const SlurmSubmission& s) {
-  return without(s.experimentArgs,
-                 isSweep(s) ? std::vector<std::string>{"--db", "--csv", "--png"} : std::vector<std::string>{"--db"});
+  return without(s.experimentArgs, isSweep(s) ? std::vector<std::string>{"--db", "--csv", "--png"}
+                                              : std::vector<std::string>{"--db", "--csv", "--diagnostics"});
+}
+
+/// An experiment's reference condition as `eiha results` names it: the first of
+/// --conditions when it is a preset name (a JSON file's trials are named by the file).
+std::optional<std::string> referenceConditionOf(const std::vector<std::string>& args) {
+  const auto conditions = optionValue(args, "--conditions");
+  if (!conditions) return std::nullopt;
+  const std::string first = conditions->substr(0, conditions->find(','));
+  if (first.empty() || first.find('/') != std::string::npos || first.find(".json") != std::string::npos)
+    return std::nullopt;
+  return first;
 }
 
 std::string header(const std::string& name, const std::string& log) {
@@ -113,6 +125,9 @@ std::string shardArrayScript(const SlurmSubmission& s) {
             (s.arrayLimit > 0 ? "%" + std::to_string(s.arrayLimit) : std::string()) + "\n";
   script += "set -euo pipefail\nexec " + quoted(s.eiha);
   for (const std::string& a : shardArgs(s)) script += " " + quoted(a);
+  if (!isSweep(s))
+    if (const auto diagnostics = optionValue(s.experimentArgs, "--diagnostics"))
+      script += " --diagnostics " + quoted(*diagnostics + "/shard-") + "\"${SLURM_ARRAY_TASK_ID}\"";
   script += " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(s.shards) + "\" --db " +
             quoted(s.directory + "/shard-") + "\"${SLURM_ARRAY_TASK_ID}\".sqlite\n";
   return script;
@@ -121,7 +136,7 @@ std::string shardArrayScript(const SlurmSubmission& s) {
 std::string mergeScript(const SlurmSubmission& s) {
   const std::string merged = mergedDatabaseOf(s.experimentArgs);
   std::string script = header("eiha-merge", s.directory + "/merge.log") + "set -euo pipefail\n" +
-                       (isSweep(s) ? "" : "exec ") + quoted(s.eiha) + " merge " + quoted(merged);
+                       quoted(s.eiha) + " merge " + quoted(merged);
   for (int i = 1; i <= s.shards; ++i) script += " " + quoted(shardPath(s, std::to_string(i)));
   script += "\n";
   if (isSweep(s)) {
@@ -129,6 +144,12 @@ std::string mergeScript(const SlurmSubmission& s) {
     for (const char* name : {"--parameter", "--csv", "--png"})
       if (const auto value = optionValue(s.experimentArgs, name))
         script += std::string(" ") + name + " " + quoted(*value);
+    script += "\n";
+  } else {
+    // The experiment's tables, from the merged study (what `eiha experiment` prints unsharded).
+    script += "exec " + quoted(s.eiha) + " results --db " + quoted(merged);
+    if (const auto reference = referenceConditionOf(s.experimentArgs)) script += " --reference " + quoted(*reference);
+    if (const auto csv = optionValue(s.experimentArgs, "--csv")) script += " --csv " + quoted(*csv);
     script += "\n";
   }
   return script;

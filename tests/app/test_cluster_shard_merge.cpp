@@ -181,3 +181,26 @@ TEST(ClusterShardMerge, SweepSubmissionShardsTheSweepAndPrintsItAfterTheMerge) {
     EXPECT_EQ(std::string(e.what()), "the sweep needs --db OUT.sqlite: the shards are merged into it");
   }
 }
+
+// The scripts of `eiha submit --slurm -- experiment ...`, worked out by hand: no
+// two shards write the same file (the CSV goes to the merge job, the diagnostics
+// to a folder per shard), and the merge job prints the whole run's tables from
+// the merged study against the experiment's reference condition.
+TEST(ClusterShardMerge, ExperimentSubmissionGivesEachShardItsOwnFilesAndTheMergeTheTables) {
+  eiha::app::SlurmSubmission s;
+  s.eiha = "/opt/eiha";
+  s.experimentArgs = {"experiment", "--conditions", "none,stm", "--trials", "5", "--db", "/d/out.sqlite",
+                      "--csv",      "/d/t.csv",     "--diagnostics=/d/diag"};
+  s.shards = 2;
+  s.directory = "/d/jobs";
+  EXPECT_EQ(eiha::app::shardArrayScript(s),
+            "#!/bin/bash\n#SBATCH --job-name=eiha-shards\n#SBATCH --output=/d/jobs/shard-%a.log\n"
+            "#SBATCH --array=1-2\nset -euo pipefail\n"
+            "exec '/opt/eiha' 'experiment' '--conditions' 'none,stm' '--trials' '5'"
+            " --diagnostics '/d/diag/shard-'\"${SLURM_ARRAY_TASK_ID}\""
+            " --shard \"${SLURM_ARRAY_TASK_ID}/2\" --db '/d/jobs/shard-'\"${SLURM_ARRAY_TASK_ID}\".sqlite\n");
+  EXPECT_EQ(eiha::app::mergeScript(s),
+            "#!/bin/bash\n#SBATCH --job-name=eiha-merge\n#SBATCH --output=/d/jobs/merge.log\nset -euo pipefail\n"
+            "'/opt/eiha' merge '/d/out.sqlite' '/d/jobs/shard-1.sqlite' '/d/jobs/shard-2.sqlite'\n"
+            "exec '/opt/eiha' results --db '/d/out.sqlite' --reference 'none' --csv '/d/t.csv'\n");
+}
