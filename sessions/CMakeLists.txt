@@ -1,4 +1,4 @@
-# eiha_sessions: the SQLite store, the recorder, annotations, exports and imports.
+# eiha_sessions: the study store (SQLite file or PostgreSQL), the recorder, annotations, exports and imports.
 eiha_add_library(eiha_sessions DIRS ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eiha_sessions
   PUBLIC eiha_core Qt6::Core Qt6::Sql

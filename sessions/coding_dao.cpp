@@ -17,12 +17,14 @@
 namespace eiha::sessions {
 namespace {
 
-/// A SQLite UNIQUE violation as a message naming what is taken.
+/// A UNIQUE violation as a message naming what is taken.
 [[noreturn]] void throwCodeError(const QSqlQuery& q, const Code& code, const char* what) {
-  const QString text = q.lastError().text();
-  if (text.contains("UNIQUE") && text.contains("coding_code.name"))
+  const SqlDialect& dialect = SqlDialect::of(q);
+  const QSqlError error = q.lastError();
+  const QString text = error.text();
+  if (dialect.isUniqueViolation(error, "coding_code", "name"))
     throw std::runtime_error("the study '" + code.study + "' already has a code named '" + code.name + "'");
-  if (text.contains("UNIQUE"))
+  if (dialect.isUniqueViolation(error, "coding_code", nullptr))
     throw std::runtime_error("the key '" + code.key + "' is already bound to another code of the study '" + code.study +
                              "'");
   throw std::runtime_error(std::string(what) + ": " + text.toStdString());
@@ -95,6 +97,14 @@ void deleteById(Database& db, const char* table, int64_t id, const char* what) {
   q.prepare(QString("DELETE FROM %1 WHERE id = ?").arg(table));
   q.addBindValue(qlonglong(id));
   execOrThrow(q, what);
+}
+
+/// Throws when `db` acts for a coder other than the one who coded `stored`.
+void requireOwner(const Database& db, const AnnotationRow& stored) {
+  const std::string& acting = db.actingCoder();
+  if (!acting.empty() && stored.coder != acting)
+    throw std::runtime_error("coded event " + std::to_string(stored.id) + " belongs to coder '" + stored.coder +
+                             "'; '" + acting + "' cannot change or delete it");
 }
 
 void requireTrial(Database& db, int64_t trialId) {
@@ -218,7 +228,7 @@ std::vector<std::string> CodingDao::coders() {
 void CodingDao::addCoder(const std::string& name) {
   if (name.empty()) throw std::runtime_error("a coder needs a name");
   QSqlQuery q(db_.connection());
-  q.prepare("INSERT OR IGNORE INTO coder(name, created_at) VALUES (?, ?)");
+  q.prepare("INSERT INTO coder(name, created_at) VALUES (?, ?) ON CONFLICT DO NOTHING");
   q.addBindValue(qs(name));
   q.addBindValue(qs(nowIso()));
   execOrThrow(q, "adding a coder");
@@ -228,7 +238,7 @@ std::vector<std::string> CodingDao::codersOfTrial(int64_t trialId) {
   return AnnotationDao(db_.connection()).coders(trialId);
 }
 
-int64_t CodingDao::insertEvent(const CodedEvent& event) {
+int64_t CodingDao::insertEvent(const CodedEvent& event, const std::string& createdAt) {
   validate(event);
   requireTrial(db_, event.trialId);
   AnnotationRow a;
@@ -240,13 +250,18 @@ int64_t CodingDao::insertEvent(const CodedEvent& event) {
   a.end_ms = event.end_ms;
   a.comment = event.comment;
   a.source = codedEventSourceName(event.source);
+  a.createdAt = createdAt;
+  a.modifiedAt = createdAt;
   return AnnotationDao(db_.connection()).insert(a);
 }
+
+void CodingDao::validateEvent(const CodedEvent& event) { validate(event); }
 
 void CodingDao::updateEvent(const CodedEvent& event) {
   AnnotationDao dao(db_.connection());
   std::optional<AnnotationRow> stored = dao.annotation(event.id);
   if (!stored) throw std::runtime_error("no coded event " + std::to_string(event.id) + " (deleted meanwhile?)");
+  requireOwner(db_, *stored);
   CodedEvent checked = event;
   checked.coder = stored->coder;
   validate(checked);
@@ -258,7 +273,13 @@ void CodingDao::updateEvent(const CodedEvent& event) {
   dao.update(*stored);
 }
 
-void CodingDao::removeEvent(int64_t eventId) { AnnotationDao(db_.connection()).remove(eventId); }
+void CodingDao::removeEvent(int64_t eventId) {
+  AnnotationDao dao(db_.connection());
+  const std::optional<AnnotationRow> stored = dao.annotation(eventId);
+  if (!stored) return;
+  requireOwner(db_, *stored);
+  dao.remove(eventId);
+}
 
 std::optional<CodedEvent> CodingDao::event(int64_t eventId) {
   auto row = AnnotationDao(db_.connection()).annotation(eventId);
@@ -318,7 +339,7 @@ std::vector<VideoLink> CodingDao::videoLinks(int64_t trialId) {
 }
 
 std::string CodingDao::absoluteVideoPath(const VideoLink& link) const {
-  const QString folder = QFileInfo(qs(db_.path())).absolutePath();
+  const QString folder = qs(db_.folder());  // "" on PostgreSQL, whose paths are absolute
   return QDir::cleanPath(QDir(folder).absoluteFilePath(qs(link.path))).toStdString();
 }
 

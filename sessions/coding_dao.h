@@ -121,11 +121,17 @@ class CodingDao {
 
   /// Stores a coded event (id ignored); returns its id. Throws for end_ms < start_ms,
   /// a negative start, an empty coder or label, or an unknown trial.
-  int64_t insertEvent(const CodedEvent& event);
+  /// `createdAt` (ISO 8601 UTC; "" = now) is stored as created_at and modified_at.
+  int64_t insertEvent(const CodedEvent& event, const std::string& createdAt = "");
+  /// Throws std::runtime_error (insertEvent's message) when `event` cannot be stored:
+  /// end before start, a negative start, an empty coder or label.
+  static void validateEvent(const CodedEvent& event);
   /// Changes times, label and comment of event.id (coder, tier and source stay;
-  /// tier follows the label when it was the label). Throws for an unknown id.
+  /// tier follows the label when it was the label). Throws for an unknown id, and
+  /// when the database acts for another coder than the event's (Database::setActingCoder).
   void updateEvent(const CodedEvent& event);
-  /// Deletes one event (no-op if already gone).
+  /// Deletes one event (no-op if already gone). Throws when the database acts for
+  /// another coder than the event's.
   void removeEvent(int64_t eventId);
   /// One event; nullopt if there is none with that id.
   std::optional<CodedEvent> event(int64_t eventId);

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QSqlError>
 #include <QSqlQuery>
+#include <QStandardPaths>
 #include <QVariant>
 #include <atomic>
 #include <cerrno>
@@ -45,7 +46,29 @@ Database::~Database() { close(); }
 
 bool Database::isOpen() const { return db_.isValid() && db_.isOpen(); }
 
-std::string Database::mediaDirectory() const { return mediaDirectoryFor(path_); }
+std::string Database::mediaDirectory() const {
+  return location_.isPostgresql() ? mediaDirectory_ : mediaDirectoryFor(path_);
+}
+
+std::string Database::folder() const {
+  if (location_.isPostgresql()) return "";
+  return QFileInfo(QString::fromStdString(path_)).absolutePath().toStdString();
+}
+
+void Database::setActingCoder(const std::string& coder) {
+  actingCoder_ = coder;  // also when the database is out of reach: reconnect() sets it
+  dialect().setActingCoder(db_, coder);
+}
+
+std::unique_ptr<RecorderLock> Database::lockRecording(const std::string& token) {
+  if (location_.isPostgresql()) return std::make_unique<RecorderLock>(db_, token);
+  return std::make_unique<RecorderLock>(path_, token);
+}
+
+bool Database::recordingIsLive(const std::string& token) {
+  if (location_.isPostgresql()) return RecorderLock::isHeld(db_, token);
+  return RecorderLock::isHeld(path_, token);
+}
 
 void Database::close() {
   if (db_.isValid()) {
@@ -55,23 +78,97 @@ void Database::close() {
   }
 }
 
-OpenResult Database::openOrThrow(const std::string& path, const StoreOptions& options) {
-  OpenResult result = open(path, options);
+OpenResult Database::openOrThrow(const std::string& location, const StoreOptions& options) {
+  OpenResult result = open(location, options);
   if (!result.ok()) throw std::runtime_error(result.message);
   return result;
 }
 
-OpenResult Database::open(const std::string& path, const StoreOptions& options) {
+OpenResult Database::failed(OpenResult& result, const std::string& message) {
+  result.outcome = SchemaOutcome::Failed;
+  result.message = message;
   close();
-  path_ = path;
-  OpenResult result;
-  auto fail = [&](const std::string& message) {
-    result.outcome = SchemaOutcome::Failed;
-    result.message = message;
+  qCWarning(lc_sessions).noquote() << QString::fromStdString(message);
+  return result;
+}
+
+bool Database::isReachable() {
+  if (!isOpen()) return false;
+  QSqlQuery probe(db_);
+  return probe.exec("SELECT 1") && probe.next();
+}
+
+bool Database::reconnect(std::string* error) {
+  const std::string coder = actingCoder_;
+  StoreOptions options = options_;
+  options.recoverInterrupted = false;
+  const OpenResult result = open(path_, options);
+  if (!result.ok()) {
+    actingCoder_ = coder;  // still this coder's window: the next attempt sets it
+    if (error) *error = result.message;
+    return false;
+  }
+  try {
+    if (!coder.empty()) setActingCoder(coder);
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
     close();
-    qCWarning(lc_sessions).noquote() << QString::fromStdString(message);
-    return result;
-  };
+    return false;
+  }
+  return true;
+}
+
+OpenResult Database::open(const std::string& location, const StoreOptions& options) {
+  close();
+  path_ = location;
+  options_ = options;
+  actingCoder_.clear();
+  OpenResult result;
+  try {
+    location_ = StoreLocation::parse(location);
+  } catch (const std::invalid_argument& error) {
+    location_ = StoreLocation{};
+    location_.text = location;
+    return failed(result, error.what());
+  }
+  return location_.isPostgresql() ? openPostgresql(options, result) : openSqlite(options, result);
+}
+
+OpenResult Database::openPostgresql(const StoreOptions& options, OpenResult& result) {
+  const std::string name = location_.describe();
+  db_ = QSqlDatabase::addDatabase("QPSQL", connectionName_);
+  if (!db_.isValid())
+    return failed(result, "cannot open " + name +
+                              ": the Qt PostgreSQL driver (QPSQL, Debian package libqt6sql6-psql) is not available");
+  db_.setHostName(QString::fromStdString(location_.host));
+  db_.setPort(location_.port);
+  db_.setDatabaseName(QString::fromStdString(location_.database));
+  if (!location_.user.empty()) db_.setUserName(QString::fromStdString(location_.user));
+  QString connectOptions = QStringLiteral("connect_timeout=10");
+  if (!location_.sslmode.empty()) connectOptions += ";sslmode=" + QString::fromStdString(location_.sslmode);
+  db_.setConnectOptions(connectOptions);
+  // No password is set: libpq reads PGPASSWORD or ~/.pgpass itself.
+  if (!db_.open()) return failed(result, "cannot connect to " + name + ": " + db_.lastError().text().toStdString());
+  try {
+    execOrThrow(db_, "SET client_min_messages = warning");
+    execOrThrow(db_, "SET lock_timeout = " + std::to_string(options.busyTimeout.count()));
+  } catch (const std::exception& error) {
+    return failed(result, name + ": " + error.what());
+  }
+  mediaDirectory_ = options.mediaDirectory;
+  if (mediaDirectory_.empty()) {
+    QString base = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
+    QString folder =
+        QString::fromStdString(location_.database + "@" + location_.host + "_" + std::to_string(location_.port));
+    folder.replace('/', '_');
+    mediaDirectory_ = (base + "/eiha-workbench/media/" + folder).toStdString();
+  }
+  return finishOpen(options, result);
+}
+
+OpenResult Database::openSqlite(const StoreOptions& options, OpenResult& result) {
+  const std::string& path = path_;
+  auto fail = [&](const std::string& message) { return failed(result, message); };
 
   struct stat info {};
   const bool exists = ::stat(path.c_str(), &info) == 0;
@@ -120,10 +217,23 @@ OpenResult Database::open(const std::string& path, const StoreOptions& options) 
   } catch (const std::exception& error) {
     return fail(path + ": " + error.what());
   }
+  return finishOpen(options, result);
+}
 
+OpenResult Database::finishOpen(const StoreOptions& options, OpenResult& result) {
+  const std::string& path = path_;
+  auto fail = [&](const std::string& message) { return failed(result, message); };
   SchemaResult schema;
   try {
-    SchemaManager manager = options.migrations.empty() ? SchemaManager() : SchemaManager(options.migrations);
+    SchemaManager manager(options.migrations.empty() ? SchemaManager::builtInMigrations(dialect().migrationFolder())
+                                                     : options.migrations);
+    if (!options.upgradeSchema) {
+      const int found = SchemaManager::version(db_);
+      if (found < manager.targetVersion())
+        return fail(path + " has schema version " + std::to_string(found) + ", not " +
+                    std::to_string(manager.targetVersion()) +
+                    " (open it once with this version of eiha to migrate it)");
+    }
     schema = manager.upgrade(db_);
   } catch (const std::exception& error) {
     return fail(path + ": " + error.what());
@@ -167,37 +277,38 @@ int Database::recoverInterruptedTrials() {
   std::vector<Stale> stale;
   while (running.next()) {
     const std::string token = running.value(1).toString().toStdString();
-    if (!token.empty() && RecorderLock::isHeld(path_, token)) continue;  // still being recorded
+    if (!token.empty() && recordingIsLive(token)) continue;  // still being recorded
     stale.push_back(
         {running.value(0).toLongLong(), token, QDateTime::fromString(running.value(2).toString(), Qt::ISODateWithMs)});
   }
   for (const Stale& trial : stale) {
     QSqlQuery last(db_);
     last.prepare(
-        "SELECT max(t) FROM (SELECT max(t_ms) AS t FROM frame WHERE trial_id = :id "
-        "UNION ALL SELECT max(t_ms) FROM event WHERE trial_id = :id)");
-    last.bindValue(":id", trial.id);
+        "SELECT max(t) FROM (SELECT max(t_ms) AS t FROM frame WHERE trial_id = ? "
+        "UNION ALL SELECT max(t_ms) FROM event WHERE trial_id = ?) AS recorded");
+    last.addBindValue(trial.id);
+    last.addBindValue(trial.id);
     execOrThrow(last, "reading the last recorded time");
     QVariant endedAt;
     if (last.next() && !last.value(0).isNull() && trial.startedAt.isValid())
       endedAt = trial.startedAt.addMSecs(last.value(0).toLongLong()).toString(Qt::ISODateWithMs);
     QSqlQuery mark(db_);
-    mark.prepare("UPDATE trial SET status = 'interrupted', ended_at = coalesce(ended_at, :ended) WHERE id = :id");
-    mark.bindValue(":ended", endedAt);
-    mark.bindValue(":id", trial.id);
+    mark.prepare("UPDATE trial SET status = 'interrupted', ended_at = coalesce(ended_at, ?) WHERE id = ?");
+    mark.addBindValue(endedAt);
+    mark.addBindValue(trial.id);
     execOrThrow(mark, "marking a trial interrupted");
     qCWarning(lc_sessions) << "trial" << trial.id << "of" << QString::fromStdString(path_)
                            << "was still running when its recorder stopped: marked interrupted";
   }
   transaction.commit();
   for (const Stale& trial : stale)
-    if (!trial.token.empty()) RecorderLock::removeStale(path_, trial.token);
+    if (!trial.token.empty() && !location_.isPostgresql()) RecorderLock::removeStale(path_, trial.token);
   return static_cast<int>(stale.size());
 }
 
 std::string Database::integrityCheck() {
   QSqlQuery check(db_);
-  if (!check.exec("PRAGMA integrity_check")) return check.lastError().text().toStdString();
+  if (!check.exec(dialect().integrityCheck())) return check.lastError().text().toStdString();
   std::string all;
   while (check.next()) all += (all.empty() ? "" : "; ") + check.value(0).toString().toStdString();
   return all;

@@ -8,8 +8,8 @@ namespace eiha::sessions {
 
 ExperienceDao::ExperienceDao(QSqlDatabase& db) : db_(db), insert_(db), merged_(db), forgotten_(db), update_(db) {
   insert_.prepare(
-      "INSERT OR IGNORE INTO experience(trial_id, id, created_step, value, value_step, mass, action_counts) "
-      "VALUES (?, ?, ?, ?, ?, 0, ?)");
+      "INSERT INTO experience(trial_id, id, created_step, value, value_step, mass, action_counts) "
+      "VALUES (?, ?, ?, ?, ?, 0, ?) ON CONFLICT DO NOTHING");
   merged_.prepare("UPDATE experience SET merged_into = ?, merged_at_step = ? WHERE trial_id = ? AND id = ?");
   forgotten_.prepare("UPDATE experience SET forgotten_at_step = ? WHERE trial_id = ? AND id = ?");
   update_.prepare(
@@ -57,8 +57,12 @@ void ExperienceDao::updateState(int64_t trialId, int64_t id, double value, int64
 void ExperienceDao::upsert(int64_t trialId, const ExperienceRow& row) {
   QSqlQuery q(db_);
   q.prepare(
-      "INSERT OR REPLACE INTO experience(trial_id, id, created_step, value, value_step, mass, action_counts, "
-      "merged_into, merged_at_step, forgotten_at_step) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "INSERT INTO experience(trial_id, id, created_step, value, value_step, mass, action_counts, "
+      "merged_into, merged_at_step, forgotten_at_step) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+      "ON CONFLICT (trial_id, id) DO UPDATE SET created_step = excluded.created_step, value = excluded.value, "
+      "value_step = excluded.value_step, mass = excluded.mass, action_counts = excluded.action_counts, "
+      "merged_into = excluded.merged_into, merged_at_step = excluded.merged_at_step, "
+      "forgotten_at_step = excluded.forgotten_at_step");
   q.addBindValue(qlonglong(trialId));
   q.addBindValue(qlonglong(row.id));
   q.addBindValue(qlonglong(row.createdStep));

@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sys/stat.h>
 
+#include <QDir>
 #include <QFileInfo>
 #include <QUuid>
 #include <algorithm>
@@ -249,7 +250,10 @@ void Recorder::run() {
         slot = std::make_unique<Worker::VideoTrack>();
         slot->kind = video->kind;
         const std::string dir = w.db.mediaDirectory();
-        ::mkdir(dir.c_str(), 0700);
+        if (w.db.backend() == StoreBackend::Sqlite)
+          ::mkdir(dir.c_str(), 0700);
+        else if (!QDir().mkpath(QString::fromStdString(dir)) || ::chmod(dir.c_str(), 0700) != 0)
+          throw std::runtime_error("cannot create the media folder " + dir);
         slot->path = dir + "/trial-" + std::to_string(w.trialId) + "-" + video->kind + VideoFileWriter::kExtension;
         newTracks.push_back(slot.get());
       }
@@ -284,9 +288,10 @@ void Recorder::run() {
       row.trialId = w.trialId;
       row.kind = track->kind;
       row.path = QFileInfo(QString::fromStdString(track->path)).absoluteFilePath().toStdString();
-      // Stored relative to the database's folder so the study folder can move.
-      const std::string base = QFileInfo(QString::fromStdString(path_)).absolutePath().toStdString() + "/";
-      if (row.path.rfind(base, 0) == 0) row.path = row.path.substr(base.size());
+      // Stored relative to the database file's folder so the study folder can move
+      // (absolute on PostgreSQL, which has no folder).
+      const std::string base = w.db.folder() + "/";
+      if (base != "/" && row.path.rfind(base, 0) == 0) row.path = row.path.substr(base.size());
       row.mimeType = VideoFileWriter::kMimeType;
       track->mediaId = w.media->insert(row);
     }
@@ -399,7 +404,7 @@ void Recorder::run() {
     if (start) {
       try {
         const std::string token = QUuid::createUuid().toString(QUuid::WithoutBraces).toStdString();
-        w.lock = std::make_unique<RecorderLock>(path_, token);
+        w.lock = w.db.lockRecording(token);
         WriteTransaction transaction(w.db.connection());
         const int64_t id = w.trials->insert(*start, token);
         SensorDao(w.db.connection()).insertLayout(id, layout);

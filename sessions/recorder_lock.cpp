@@ -5,12 +5,27 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QVariant>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
 namespace eiha::sessions {
 namespace {
+
+constexpr const char* kAdvisoryKey = "hashtextextended('eiha recording ' || ?, 0)";
+
+/// Runs `function`(advisory key of token) on `db` and returns its boolean result.
+bool advisory(QSqlDatabase& db, const char* function, const std::string& token) {
+  QSqlQuery q(db);
+  q.prepare(QStringLiteral("SELECT %1(%2)").arg(QLatin1String(function), QLatin1String(kAdvisoryKey)));
+  q.addBindValue(QString::fromStdString(token));
+  if (!q.exec() || !q.next())
+    throw std::runtime_error(std::string(function) + " on the recording lock: " + q.lastError().text().toStdString());
+  return q.value(0).toBool();
+}
 
 std::string lockFile(const std::string& databasePath, const std::string& token) {
   return RecorderLock::lockDirectory(databasePath) + "/" + token + ".lock";
@@ -35,9 +50,30 @@ RecorderLock::RecorderLock(const std::string& databasePath, const std::string& t
   }
 }
 
+RecorderLock::RecorderLock(QSqlDatabase& connection, const std::string& token)
+    : path_("advisory lock of recording " + token), connection_(connection), token_(token) {
+  if (!advisory(connection_, "pg_try_advisory_lock", token_))
+    throw std::runtime_error("cannot lock the recording " + token + ": another connection holds it");
+}
+
 RecorderLock::~RecorderLock() { release(); }
 
+bool RecorderLock::isHeld(QSqlDatabase& connection, const std::string& token) {
+  if (!advisory(connection, "pg_try_advisory_lock", token)) return true;
+  advisory(connection, "pg_advisory_unlock", token);
+  return false;
+}
+
 void RecorderLock::release() {
+  if (!token_.empty()) {
+    try {
+      if (connection_.isOpen()) advisory(connection_, "pg_advisory_unlock", token_);
+    } catch (const std::exception&) {
+      // The connection is gone, and the server released the lock with it.
+    }
+    token_.clear();
+    return;
+  }
   if (fd_ < 0) return;
   ::unlink(path_.c_str());
   ::flock(fd_, LOCK_UN);

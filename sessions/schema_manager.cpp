@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sessions/logging.h"
+#include "sessions/sql_dialect.h"
 #include "sessions/sql_util.h"
 
 namespace eiha::sessions {
@@ -39,8 +40,8 @@ SchemaManager::SchemaManager(std::vector<Migration> migrations) : migrations_(st
 
 int SchemaManager::targetVersion() const { return migrations_.empty() ? 0 : migrations_.back().version; }
 
-std::vector<Migration> SchemaManager::builtInMigrations() {
-  QDir dir(":/eiha/migrations");
+std::vector<Migration> SchemaManager::builtInMigrations(const QString& folder) {
+  QDir dir(folder);
   const QRegularExpression pattern("^(\\d{4})_([a-z0-9_]+)\\.sql$");
   std::vector<Migration> result;
   for (const QString& file : dir.entryList(QDir::Files, QDir::Name)) {
@@ -64,13 +65,18 @@ std::vector<Migration> SchemaManager::builtInMigrations() {
 std::vector<std::string> SchemaManager::splitStatements(const std::string& script) {
   std::vector<std::string> statements;
   std::string current;
-  enum class State { Normal, Single, Double, LineComment, BlockComment } state = State::Normal;
+  enum class State { Normal, Single, Double, Dollar, LineComment, BlockComment } state = State::Normal;
   for (size_t i = 0; i < script.size(); ++i) {
     const char c = script[i];
     const char next = i + 1 < script.size() ? script[i + 1] : '\0';
     switch (state) {
       case State::Normal:
-        if (c == '\'')
+        if (c == '$' && next == '$') {
+          state = State::Dollar;
+          current += "$$";
+          ++i;
+          continue;
+        } else if (c == '\'')
           state = State::Single;
         else if (c == '"')
           state = State::Double;
@@ -98,6 +104,14 @@ std::vector<std::string> SchemaManager::splitStatements(const std::string& scrip
         current += c;
         if (c == '"') state = State::Normal;
         break;
+      case State::Dollar:
+        current += c;
+        if (c == '$' && next == '$') {
+          current += '$';
+          ++i;
+          state = State::Normal;
+        }
+        break;
       case State::LineComment:
         if (c == '\n') {
           state = State::Normal;
@@ -118,15 +132,11 @@ std::vector<std::string> SchemaManager::splitStatements(const std::string& scrip
   return statements;
 }
 
-int SchemaManager::version(QSqlDatabase& db) {
-  QSqlQuery query(db);
-  if (!query.exec("PRAGMA user_version") || !query.next())
-    throw std::runtime_error("cannot read the schema version: " + query.lastError().text().toStdString());
-  return query.value(0).toInt();
-}
+int SchemaManager::version(QSqlDatabase& db) { return SqlDialect::of(db).schemaVersion(db); }
 
 SchemaResult SchemaManager::upgrade(QSqlDatabase& db) const {
   SchemaResult result;
+  const SqlDialect& dialect = SqlDialect::of(db);
   const int target = targetVersion();
   try {
     result.fromVersion = version(db);
@@ -149,6 +159,7 @@ SchemaResult SchemaManager::upgrade(QSqlDatabase& db) const {
     if (migration.version <= result.toVersion) continue;
     try {
       WriteTransaction transaction(db);
+      dialect.lockSchema(db);
       // Another process may have migrated while we waited for the write lock.
       const int now = version(db);
       if (now >= migration.version) {
@@ -166,12 +177,12 @@ SchemaResult SchemaManager::upgrade(QSqlDatabase& db) const {
           throw std::runtime_error("statement " + std::to_string(statementNumber) +
                                    " failed: " + query.lastError().text().toStdString());
       }
-      execOrThrow(db, "PRAGMA user_version = " + std::to_string(migration.version));
-      QSqlQuery record(db);
-      if (record.exec("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'schema_migration'") &&
-          record.next()) {
+      dialect.setSchemaVersion(db, migration.version);
+      if (dialect.tableExists(db, "schema_migration")) {
         QSqlQuery insert(db);
-        insert.prepare("INSERT OR REPLACE INTO schema_migration(version, name, applied_at) VALUES (?, ?, ?)");
+        insert.prepare(
+            "INSERT INTO schema_migration(version, name, applied_at) VALUES (?, ?, ?) "
+            "ON CONFLICT (version) DO UPDATE SET name = excluded.name, applied_at = excluded.applied_at");
         insert.addBindValue(migration.version);
         insert.addBindValue(QString::fromStdString(migration.name));
         insert.addBindValue(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));

@@ -8,7 +8,9 @@
 namespace eiha::sessions {
 
 /// The schema version this code reads and writes. Migrations 1..kSchemaVersion
-/// live in resources/migrations/NNNN_name.sql (":/eiha/migrations/...").
+/// live in resources/migrations/NNNN_name.sql (":/eiha/migrations/...") for
+/// SQLite and resources/migrations/postgresql/NNNN_name.sql for PostgreSQL
+/// (the same numbers and tables in each dialect).
 inline constexpr int kSchemaVersion = 2;
 
 /// One numbered schema migration: the SQL script that takes the database from
@@ -40,24 +42,27 @@ struct SchemaResult {
 };
 
 /// Applies numbered migrations to one connection (Mixxx's SchemaManager).
-/// Each migration runs in its own BEGIN IMMEDIATE transaction that also sets
-/// PRAGMA user_version, so a migration that fails halfway leaves the file as it
-/// was and concurrent openers never apply one twice. Use from the connection's thread.
+/// Each migration runs in its own write transaction that also records the
+/// version (SQLite: PRAGMA user_version; PostgreSQL: the schema_migration row,
+/// under an advisory lock), so a migration that fails halfway leaves the
+/// database as it was and concurrent openers never apply one twice. Use from
+/// the connection's thread.
 class SchemaManager {
  public:
-  /// Uses the built-in migrations (builtInMigrations()).
+  /// Uses the built-in SQLite migrations (builtInMigrations()).
   SchemaManager();
   /// Uses the given migrations (versions 1..n, consecutive), e.g. in tests.
   explicit SchemaManager(std::vector<Migration> migrations);
 
-  /// The migrations compiled into the program, in version order; throws
-  /// std::runtime_error when a resource is missing or misnumbered.
-  static std::vector<Migration> builtInMigrations();
+  /// The migrations compiled into the program for a dialect's folder
+  /// (SqlDialect::migrationFolder), in version order; throws std::runtime_error
+  /// when a resource is missing or misnumbered.
+  static std::vector<Migration> builtInMigrations(const QString& folder = QStringLiteral(":/eiha/migrations"));
 
-  /// Splits an SQL script into statements (';' outside quotes and comments).
+  /// Splits an SQL script into statements (';' outside quotes, $$-quoted bodies and comments).
   static std::vector<std::string> splitStatements(const std::string& script);
 
-  /// Reads PRAGMA user_version.
+  /// Reads the schema version (SqlDialect::schemaVersion).
   static int version(QSqlDatabase& db);
 
   /// Brings the schema of `db` to the newest migration's version.

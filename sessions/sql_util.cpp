@@ -1,5 +1,7 @@
 #include "sessions/sql_util.h"
 
+#include "sessions/sql_dialect.h"
+
 #include <QSqlError>
 #include <stdexcept>
 
@@ -15,16 +17,10 @@ void execOrThrow(QSqlQuery& query, const char* what) {
   if (!query.exec()) throw std::runtime_error(std::string(what) + ": " + query.lastError().text().toStdString());
 }
 
-bool isDiskFull(const QSqlQuery& query) {
-  const QSqlError error = query.lastError();
-  // SQLITE_FULL = 13 (extended codes keep 13 in the low byte).
-  bool ok = false;
-  const int code = error.nativeErrorCode().toInt(&ok);
-  return (ok && (code & 0xff) == 13) || error.text().contains("full", Qt::CaseInsensitive);
-}
+bool isDiskFull(const QSqlQuery& query) { return SqlDialect::of(query).isDiskFull(query.lastError()); }
 
 WriteTransaction::WriteTransaction(QSqlDatabase& db) : db_(db) {
-  execOrThrow(db_, "BEGIN IMMEDIATE");
+  execOrThrow(db_, SqlDialect::of(db_).beginWrite());
   open_ = true;
 }
 

@@ -14,8 +14,8 @@ void execOrThrow(QSqlQuery& query, const char* what);
 /// True when the last error of `query` means the disk (or the size limit) is full.
 bool isDiskFull(const QSqlQuery& query);
 
-/// A write transaction (BEGIN IMMEDIATE: takes the write lock at once, so a
-/// concurrent writer waits in the busy timeout instead of failing later).
+/// A write transaction (SqlDialect::beginWrite: on SQLite BEGIN IMMEDIATE takes the
+/// write lock at once, so a concurrent writer waits in the busy timeout instead of failing later).
 /// Rolls back unless commit() was called. Connection's thread only.
 class WriteTransaction {
  public:

@@ -46,7 +46,7 @@ int64_t recordEnd_ms(const std::vector<FrameRow>& frames, const std::vector<Even
 }
 
 std::vector<TrialVideo> trialVideos(Database& db, int64_t trialId) {
-  const QDir databaseFolder = QFileInfo(qs(db.path())).absoluteDir();
+  const QDir databaseFolder(qs(db.folder()));  // "" (PostgreSQL: absolute paths) = the current folder
   MediaDao mediaDao(db.connection());
   std::vector<TrialVideo> videos;
   for (const MediaRow& m : mediaDao.media(trialId)) {

@@ -8,7 +8,44 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tests/support/postgres_server.h"
+
 namespace eiha::testing {
+
+void BackendTest::SetUp() {
+  StoreTest::SetUp();
+  if (onPostgresql() && !PostgresServer::shared())
+    GTEST_SKIP() << "no PostgreSQL server for the test: " << PostgresServer::sharedError();
+}
+
+void BackendTest::TearDown() {
+  PostgresServer* server = onPostgresql() ? PostgresServer::shared() : nullptr;
+  for (const auto& [name, url] : databases_) {
+    try {
+      if (server && server->running()) server->dropDatabase(url);
+    } catch (const std::exception& error) {
+      ADD_FAILURE() << "dropping " << url << ": " << error.what();
+    }
+  }
+  databases_.clear();
+}
+
+std::string BackendTest::store(const std::string& name) {
+  if (!onPostgresql()) return path(name);
+  auto it = databases_.find(name);
+  if (it == databases_.end()) it = databases_.emplace(name, PostgresServer::shared()->createDatabase()).first;
+  return it->second;
+}
+
+sessions::StoreOptions BackendTest::storeOptions() const {
+  sessions::StoreOptions options;
+  options.mediaDirectory = dir_.filePath("media").toStdString();
+  return options;
+}
+
+std::string backendName(const ::testing::TestParamInfo<sessions::StoreBackend>& info) {
+  return info.param == sessions::StoreBackend::Postgresql ? "postgresql" : "sqlite";
+}
 
 QVariant scalar(sessions::Database& db, const std::string& sql) {
   QSqlQuery q(db.connection());

@@ -1,10 +1,11 @@
 // The coding store of Code mode: study coding schemes, coders, coded events,
-// external video links and proposed turns, on real SQLite files; a coder's
-// events survive the process being killed.
+// external video links and proposed turns, on real SQLite files and on a real
+// PostgreSQL server; a coder's events survive the process being killed.
 
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QSqlQuery>
@@ -24,11 +25,12 @@ using eiha::testing::scalar;
 
 namespace {
 
-class CodingDaoTest : public eiha::testing::StoreTest {
+class CodingDaoTest : public eiha::testing::BackendTest {
  protected:
   void SetUp() override {
-    StoreTest::SetUp();
-    ASSERT_TRUE(db_.open(path("study.sqlite")).ok());
+    BackendTest::SetUp();
+    if (IsSkipped()) return;
+    ASSERT_TRUE(db_.open(store()).ok());
     trial_ = TrialDao(db_.connection()).insert({"turn-taking", "P01", "stm", "{}", 1, "{}", ""}, "");
     other_ = TrialDao(db_.connection()).insert({"turn-taking", "P02", "stm", "{}", 2, "{}", ""}, "");
   }
@@ -47,7 +49,7 @@ class CodingDaoTest : public eiha::testing::StoreTest {
 
 }  // namespace
 
-TEST_F(CodingDaoTest, DefaultSchemeIsTheExperimentsSixCodesCreatedOncePerStudy) {
+TEST_P(CodingDaoTest, DefaultSchemeIsTheExperimentsSixCodesCreatedOncePerStudy) {
   CodingDao dao(db_);
   EXPECT_TRUE(dao.codes("turn-taking").empty());
   const std::vector<Code> scheme = dao.ensureScheme("turn-taking");
@@ -74,7 +76,7 @@ TEST_F(CodingDaoTest, DefaultSchemeIsTheExperimentsSixCodesCreatedOncePerStudy) 
   EXPECT_EQ(dao.codes("pilot").front().name, "note");
 }
 
-TEST_F(CodingDaoTest, CodesAreEditedWithTheirNameAndKeyUniqueInTheStudy) {
+TEST_P(CodingDaoTest, CodesAreEditedWithTheirNameAndKeyUniqueInTheStudy) {
   CodingDao dao(db_);
   const int64_t gaze = dao.insertCode({0, "turn-taking", "G", "gaze at robot", "#00ff00", CodeKind::State, 2});
   const int64_t laugh = dao.insertCode({0, "turn-taking", "Shift+L", "laugh", "#AA00cc", CodeKind::Point, 1});
@@ -114,7 +116,7 @@ TEST_F(CodingDaoTest, CodesAreEditedWithTheirNameAndKeyUniqueInTheStudy) {
   EXPECT_EQ(dao.codes("turn-taking").size(), 1u);
 }
 
-TEST_F(CodingDaoTest, CodedEventsAreListedPerCoderAndEditedInPlace) {
+TEST_P(CodingDaoTest, CodedEventsAreListedPerCoderAndEditedInPlace) {
   CodingDao dao(db_);
   const int64_t a1 = dao.insertEvent(event("anna", "robot peek-a-boo turn", 1200, 3400));
   const int64_t b1 = dao.insertEvent(event("ben", "robot peek-a-boo turn", 1233, 3367));
@@ -174,7 +176,7 @@ TEST_F(CodingDaoTest, CodedEventsAreListedPerCoderAndEditedInPlace) {
               e.trialId = 77;
               dao.insertEvent(e);
             }),
-            "no trial 77 in " + path("study.sqlite"));
+            "no trial 77 in " + store());
   moved.id = 12345;
   EXPECT_EQ(errorOf([&] { dao.updateEvent(moved); }), "no coded event 12345 (deleted meanwhile?)");
 
@@ -184,7 +186,7 @@ TEST_F(CodingDaoTest, CodedEventsAreListedPerCoderAndEditedInPlace) {
   EXPECT_EQ(dao.codersOfTrial(trial_), (std::vector<std::string>{"anna"}));
 }
 
-TEST_F(CodingDaoTest, CodersAreThoseAddedAndThoseWhoCoded) {
+TEST_P(CodingDaoTest, CodersAreThoseAddedAndThoseWhoCoded) {
   CodingDao dao(db_);
   dao.addCoder("zoe");
   dao.addCoder("zoe");
@@ -194,13 +196,16 @@ TEST_F(CodingDaoTest, CodersAreThoseAddedAndThoseWhoCoded) {
   EXPECT_EQ(errorOf([&] { dao.addCoder(""); }), "a coder needs a name");
 }
 
-TEST_F(CodingDaoTest, VideoLinksKeepTheirOffsetAndResolveAgainstTheDatabaseFolder) {
+TEST_P(CodingDaoTest, VideoLinksKeepTheirOffsetAndResolveAgainstTheDatabaseFolder) {
   CodingDao dao(db_);
   const int64_t room = dao.insertVideoLink({0, trial_, "room/cam1.mp4", -2500, "room camera"});
   const int64_t top = dao.insertVideoLink({0, trial_, "/data/top.mkv", 400, ""});
   EXPECT_EQ(dao.videoLinks(trial_), (std::vector<VideoLink>{{room, trial_, "room/cam1.mp4", -2500, "room camera"},
                                                             {top, trial_, "/data/top.mkv", 400, ""}}));
-  EXPECT_EQ(dao.absoluteVideoPath(dao.videoLinks(trial_)[0]), path("room/cam1.mp4"));
+  // PostgreSQL has no database folder: a relative path is taken from the current folder.
+  const std::string folder = onPostgresql() ? QDir::currentPath().toStdString() : path("");
+  EXPECT_EQ(dao.absoluteVideoPath(dao.videoLinks(trial_)[0]),
+            QDir::cleanPath(QString::fromStdString(folder + "/room/cam1.mp4")).toStdString());
   EXPECT_EQ(dao.absoluteVideoPath(dao.videoLinks(trial_)[1]), "/data/top.mkv");
   dao.updateVideoLink({room, trial_, "room/cam1.mp4", -2466, "room camera"});
   EXPECT_EQ(dao.videoLinks(trial_)[0].offset_ms, -2466);
@@ -212,7 +217,7 @@ TEST_F(CodingDaoTest, VideoLinksKeepTheirOffsetAndResolveAgainstTheDatabaseFolde
   EXPECT_EQ(scalar(db_, "SELECT count(*) FROM video_link").toInt(), 0);
 }
 
-TEST_F(CodingDaoTest, ProposedTurnsComeFromTheTrialsLoggedEvents) {
+TEST_P(CodingDaoTest, ProposedTurnsComeFromTheTrialsLoggedEvents) {
   EventDao events(db_.connection());
   // Peek-a-boo turn 1000..3000 (hide-face 1000..2000, home 2000..3000), the partner hides 2200..3800.
   events.insert(trial_, 1000, "action_start", 0, R"({"action":"hide-face"})");
@@ -257,11 +262,11 @@ TEST(CodingDaoChild, CodeEventsThenWaitToBeKilled) {
   std::this_thread::sleep_for(std::chrono::minutes(5));
 }
 
-TEST_F(CodingDaoTest, KilledCoderLosesNothing) {
+TEST_P(CodingDaoTest, KilledCoderLosesNothing) {
   db_.close();
   QProcess child;
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("EIHA_CODING_CHILD_DB", QString::fromStdString(path("study.sqlite")));
+  env.insert("EIHA_CODING_CHILD_DB", QString::fromStdString(store()));
   child.setProcessEnvironment(env);
   child.start(QCoreApplication::applicationFilePath(), {"--gtest_filter=CodingDaoChild.*"});
   ASSERT_TRUE(child.waitForStarted());
@@ -275,7 +280,7 @@ TEST_F(CodingDaoTest, KilledCoderLosesNothing) {
   EXPECT_EQ(child.exitStatus(), QProcess::CrashExit);
 
   Database reopened;
-  ASSERT_TRUE(reopened.open(path("study.sqlite")).ok());
+  ASSERT_TRUE(reopened.open(store()).ok());
   const auto events = CodingDao(reopened).events(trial_, std::string("kim"));
   ASSERT_EQ(events.size(), 5u);
   for (int i = 0; i < 5; ++i) {
@@ -285,3 +290,5 @@ TEST_F(CodingDaoTest, KilledCoderLosesNothing) {
     EXPECT_TRUE(output.contains("coded " + QByteArray::number(qlonglong(events[i].id)) + "\n"));
   }
 }
+
+EIHA_ON_EVERY_BACKEND(CodingDaoTest);

@@ -1,9 +1,11 @@
-// Opening a study database: every outcome of the schema migrations, file
-// permissions, and files that are not (valid) SQLite databases.
+// Opening a study database: every outcome of the schema migrations (on SQLite
+// and on PostgreSQL), file permissions, and files that are not (valid) SQLite
+// databases.
 
 #include <gtest/gtest.h>
 
 #include <QSqlQuery>
+#include <QSqlRecord>
 
 #include "sessions/database.h"
 #include "sessions/schema_manager.h"
@@ -19,10 +21,29 @@ namespace {
 
 class DatabaseOpenTest : public eiha::testing::StoreTest {};
 
-std::vector<Migration> withExtra(const std::string& sql, const std::string& name = "extra") {
-  auto migrations = SchemaManager::builtInMigrations();
-  migrations.push_back({kSchemaVersion + 1, name, sql});
-  return migrations;
+/// The schema outcomes, once per back end.
+class SchemaOutcomeTest : public eiha::testing::BackendTest {
+ protected:
+  /// The built-in migrations of this back end and one more.
+  std::vector<Migration> withExtra(const std::string& sql, const std::string& name = "extra") const {
+    auto migrations = SchemaManager::builtInMigrations(SqlDialect::of(GetParam()).migrationFolder());
+    migrations.push_back({kSchemaVersion + 1, name, sql});
+    return migrations;
+  }
+};
+
+/// The tables and their columns, one line per table, sorted (either back end).
+std::string tablesAndColumns(Database& db) {
+  QStringList tables = db.connection().tables();
+  tables.sort();
+  std::string all;
+  for (const QString& table : tables) {
+    const QSqlRecord record = db.connection().record(table);
+    all += table.toStdString() + ":";
+    for (int i = 0; i < record.count(); ++i) all += " " + record.fieldName(i).toStdString();
+    all += "\n";
+  }
+  return all;
 }
 
 std::string schemaText(Database& db) {
@@ -43,6 +64,27 @@ TEST(SchemaManagerTest, SplitsStatementsOutsideQuotesAndComments) {
   EXPECT_EQ(statements[0], "CREATE TABLE a(x TEXT DEFAULT ';')");
   EXPECT_EQ(statements[1], "INSERT INTO a VALUES ('it''s; here')");
   EXPECT_EQ(statements[2], "SELECT \"odd;name\" FROM a");
+}
+
+TEST(SchemaManagerTest, KeepsDollarQuotedFunctionBodiesWhole) {
+  const auto statements = SchemaManager::splitStatements(
+      "CREATE FUNCTION f() RETURNS trigger LANGUAGE plpgsql AS $$\nBEGIN\n  RAISE EXCEPTION 'no; never';\n  "
+      "RETURN NULL;\nEND\n$$;\nCREATE TRIGGER t AFTER INSERT ON a FOR EACH ROW EXECUTE FUNCTION f()");
+  ASSERT_EQ(statements.size(), 2u);
+  EXPECT_EQ(statements[0],
+            "CREATE FUNCTION f() RETURNS trigger LANGUAGE plpgsql AS $$\nBEGIN\n  RAISE EXCEPTION 'no; never';\n  "
+            "RETURN NULL;\nEND\n$$");
+  EXPECT_EQ(statements[1], "CREATE TRIGGER t AFTER INSERT ON a FOR EACH ROW EXECUTE FUNCTION f()");
+}
+
+TEST(SchemaManagerTest, PostgresqlMigrationsHaveTheSameNumbersAndNames) {
+  const auto sqlite = SchemaManager::builtInMigrations();
+  const auto postgresql = SchemaManager::builtInMigrations(SqlDialect::postgresql().migrationFolder());
+  ASSERT_EQ(postgresql.size(), sqlite.size());
+  for (size_t i = 0; i < sqlite.size(); ++i) {
+    EXPECT_EQ(postgresql[i].version, sqlite[i].version);
+    EXPECT_EQ(postgresql[i].name, sqlite[i].name);
+  }
 }
 
 TEST(SchemaManagerTest, BuiltInMigrationsReachTheCodesVersion) {
@@ -76,8 +118,8 @@ TEST_F(DatabaseOpenTest, NewFileIsCreatedOwnerOnlyWithWalAndForeignKeys) {
   EXPECT_EQ(permissions(file + "-wal"), 0600u);
 }
 
-TEST_F(DatabaseOpenTest, ReopeningIsCurrent) {
-  const std::string file = path("study.sqlite");
+TEST_P(SchemaOutcomeTest, ReopeningIsCurrent) {
+  const std::string file = store();
   {
     Database db;
     ASSERT_EQ(db.open(file).outcome, SchemaOutcome::Created);
@@ -89,8 +131,8 @@ TEST_F(DatabaseOpenTest, ReopeningIsCurrent) {
   EXPECT_TRUE(result.ok());
 }
 
-TEST_F(DatabaseOpenTest, OlderSchemaIsUpgradedKeepingData) {
-  const std::string file = path("study.sqlite");
+TEST_P(SchemaOutcomeTest, OlderSchemaIsUpgradedKeepingData) {
+  const std::string file = store();
   {
     Database db;
     ASSERT_TRUE(db.open(file).ok());
@@ -103,23 +145,27 @@ TEST_F(DatabaseOpenTest, OlderSchemaIsUpgradedKeepingData) {
   ASSERT_EQ(result.outcome, SchemaOutcome::Upgraded) << result.message;
   EXPECT_EQ(result.fromVersion, kSchemaVersion);
   EXPECT_EQ(result.toVersion, kSchemaVersion + 1);
-  EXPECT_EQ(scalar(db, "PRAGMA user_version").toInt(), kSchemaVersion + 1);
+  EXPECT_EQ(SchemaManager::version(db.connection()), kSchemaVersion + 1);
+  if (!onPostgresql()) EXPECT_EQ(scalar(db, "PRAGMA user_version").toInt(), kSchemaVersion + 1);
   EXPECT_EQ(scalar(db, "SELECT study FROM trial").toString(), "kept");
-  EXPECT_EQ(scalar(db, "SELECT count(*) FROM pragma_table_info('trial') WHERE name = 'room'").toInt(), 1);
+  EXPECT_TRUE(db.connection().record("trial").contains("room"));
+  EXPECT_TRUE(db.connection().tables().contains("extra_table"));
   EXPECT_EQ(
       scalar(db, "SELECT name FROM schema_migration WHERE version = " + std::to_string(kSchemaVersion + 1)).toString(),
       "extra");
 }
 
-TEST_F(DatabaseOpenTest, NewerSchemaIsRefusedAndNotTouched) {
-  const std::string file = path("study.sqlite");
+TEST_P(SchemaOutcomeTest, NewerSchemaIsRefusedAndNotTouched) {
+  const std::string file = store();
+  std::string schemaBefore;
   {
     StoreOptions options;
     options.migrations = withExtra("CREATE TABLE from_the_future(x INTEGER)");
     Database db;
     ASSERT_TRUE(db.open(file, options).ok());
+    schemaBefore = tablesAndColumns(db);
   }
-  const std::string before = readFileBytes(file);
+  const std::string before = onPostgresql() ? "" : readFileBytes(file);
   Database db;
   const OpenResult result = db.open(file);
   EXPECT_EQ(result.outcome, SchemaOutcome::NewerIncompatible);
@@ -128,19 +174,23 @@ TEST_F(DatabaseOpenTest, NewerSchemaIsRefusedAndNotTouched) {
   EXPECT_NE(result.message.find(file), std::string::npos) << result.message;
   EXPECT_NE(result.message.find("newer"), std::string::npos) << result.message;
   EXPECT_FALSE(db.isOpen());
-  EXPECT_EQ(readFileBytes(file), before);
+  if (!onPostgresql()) EXPECT_EQ(readFileBytes(file), before);
+  StoreOptions future;
+  future.migrations = withExtra("CREATE TABLE from_the_future(x INTEGER)");
+  ASSERT_EQ(db.open(file, future).outcome, SchemaOutcome::Current);
+  EXPECT_EQ(tablesAndColumns(db), schemaBefore);
 }
 
-TEST_F(DatabaseOpenTest, MigrationFailingHalfwayLeavesTheFileAsItWas) {
-  const std::string file = path("study.sqlite");
+TEST_P(SchemaOutcomeTest, MigrationFailingHalfwayLeavesTheFileAsItWas) {
+  const std::string file = store();
   std::string schemaBefore;
   {
     Database db;
     ASSERT_TRUE(db.open(file).ok());
     QSqlQuery(db.connection()).exec("INSERT INTO trial(study, started_at) VALUES ('kept', '2026-01-01T00:00:00.000Z')");
-    schemaBefore = schemaText(db);
+    schemaBefore = onPostgresql() ? tablesAndColumns(db) : schemaText(db);
   }
-  const std::string bytesBefore = readFileBytes(file);
+  const std::string bytesBefore = onPostgresql() ? "" : readFileBytes(file);
   StoreOptions options;
   // The first two statements succeed, the third fails: all three must be undone.
   options.migrations = withExtra(
@@ -156,11 +206,11 @@ TEST_F(DatabaseOpenTest, MigrationFailingHalfwayLeavesTheFileAsItWas) {
     EXPECT_NE(result.message.find("statement 3"), std::string::npos) << result.message;
     EXPECT_NE(result.message.find("no_such_table"), std::string::npos) << result.message;
   }
-  EXPECT_EQ(readFileBytes(file), bytesBefore);
+  if (!onPostgresql()) EXPECT_EQ(readFileBytes(file), bytesBefore);
   Database db;
   ASSERT_EQ(db.open(file).outcome, SchemaOutcome::Current);
-  EXPECT_EQ(schemaText(db), schemaBefore);
-  EXPECT_EQ(scalar(db, "PRAGMA user_version").toInt(), kSchemaVersion);
+  EXPECT_EQ(onPostgresql() ? tablesAndColumns(db) : schemaText(db), schemaBefore);
+  EXPECT_EQ(SchemaManager::version(db.connection()), kSchemaVersion);
   EXPECT_EQ(scalar(db, "SELECT study FROM trial").toString(), "kept");
 }
 
@@ -338,3 +388,5 @@ TEST_F(DatabaseOpenTest, CodingMigrationFailingIsRolledBackLeavingTheVersionOneF
   EXPECT_EQ(scalar(db, "SELECT count(*) FROM pragma_table_info('annotation') WHERE name = 'comment'").toInt(), 0);
   EXPECT_EQ(scalar(db, "SELECT group_concat(id) FROM (SELECT id FROM annotation ORDER BY id)").toString(), "7,9");
 }
+
+EIHA_ON_EVERY_BACKEND(SchemaOutcomeTest);

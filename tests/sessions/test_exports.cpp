@@ -51,13 +51,17 @@ std::multiset<AnnotationKey> keys(const std::vector<AnnotationRow>& rows, bool w
   return out;
 }
 
-class ExportTest : public eiha::testing::StoreTest {
+class ExportTest : public eiha::testing::BackendTest {
  protected:
   void SetUp() override {
-    StoreTest::SetUp();
-    file_ = path("study.sqlite");
+    BackendTest::SetUp();
+    if (IsSkipped()) return;
+    file_ = store();
+    mediaFolder_ = onPostgresql() ? "media" : "study.sqlite-media";
     {
-      Recorder recorder(file_);
+      Recorder::Options options;
+      options.store = storeOptions();
+      Recorder recorder(file_, options);
       trial_ = recorder.startTrial({"exports", "P03", "stm", "{}", 11, "{}", ""}, layout_);
       for (int64_t step = 0; step < 80; ++step) recorder.step(syntheticSnapshot(layout_, step));
       recorder.event({1200, "beat", 0.5, R"({"source":"midi","note":38})"});
@@ -77,19 +81,30 @@ class ExportTest : public eiha::testing::StoreTest {
     annotations.insert({0, trial_, "", "notes", "comma, and\nnewline", 100, 7001, "manual", "", ""});
     annotations.insert({0, trial_, "analysis", "turns", "turn", 1400, 3100, "proposed", "", ""});
   }
+  /// An SQLite study file (on either back end), for the imports that must refuse one.
+  std::string sqliteFile() {
+    const std::string file = path("other.sqlite");
+    Database db;
+    db.openOrThrow(file);
+    return file;
+  }
+  /// A linked video's path as stored: relative to the database file's folder on
+  /// SQLite, absolute on PostgreSQL (which has no folder).
+  std::string linkPath(const std::string& relative) const { return onPostgresql() ? path(relative) : relative; }
   int64_t annotationCount(int64_t trial) {
     return static_cast<int64_t>(AnnotationDao(db_.connection()).annotations(trial).size());
   }
 
   SensorLayout layout_ = SensorLayout::paperDefault();
   std::string file_;
+  std::string mediaFolder_;  ///< where the recorder put the video, relative to the temporary folder
   int64_t trial_ = 0, other_ = 0;
   Database db_;
 };
 
 }  // namespace
 
-TEST_F(ExportTest, FramesCsvHasOneColumnPerVariableWithTheRawValues) {
+TEST_P(ExportTest, FramesCsvHasOneColumnPerVariableWithTheRawValues) {
   const std::string out = path("frames.csv");
   EXPECT_EQ(TrialCsv(db_).exportFrames(trial_, out), 80);
   const CsvTable table = CsvTable::read(out);
@@ -108,7 +123,7 @@ TEST_F(ExportTest, FramesCsvHasOneColumnPerVariableWithTheRawValues) {
               static_cast<double>(static_cast<float>(syntheticRaw(layout_, 42, v))));
 }
 
-TEST_F(ExportTest, EventsCsvRoundTrip) {
+TEST_P(ExportTest, EventsCsvRoundTrip) {
   const std::string out = path("events.csv");
   EXPECT_EQ(TrialCsv(db_).exportEvents(trial_, out), 4);
   EXPECT_EQ(TrialCsv(db_).importEvents(other_, out), 4);
@@ -124,7 +139,7 @@ TEST_F(ExportTest, EventsCsvRoundTrip) {
   EXPECT_EQ(b[0].detailJson, R"({"source":"midi","note":38})");
 }
 
-TEST_F(ExportTest, AnnotationsCsvRoundTripKeepsTextWithCommasQuotesAndNewlines) {
+TEST_P(ExportTest, AnnotationsCsvRoundTripKeepsTextWithCommasQuotesAndNewlines) {
   const std::string out = path("annotations.csv");
   EXPECT_EQ(TrialCsv(db_).exportAnnotations(trial_, out), 5);
   EXPECT_EQ(TrialCsv(db_).importAnnotations(other_, out).imported, 5);
@@ -133,7 +148,7 @@ TEST_F(ExportTest, AnnotationsCsvRoundTripKeepsTextWithCommasQuotesAndNewlines) 
   for (const auto& a : AnnotationDao(db_.connection()).annotations(other_)) EXPECT_EQ(a.source, "imported");
 }
 
-TEST_F(ExportTest, ExperiencesCsv) {
+TEST_P(ExportTest, ExperiencesCsv) {
   const std::string out = path("experiences.csv");
   // Steps 0..79 create experiences 1..31 (step 20 -> 1, step 78 -> 30 ... 79/2-9 = 30).
   EXPECT_EQ(TrialCsv(db_).exportExperiences(trial_, out), 30);
@@ -149,7 +164,7 @@ TEST_F(ExportTest, ExperiencesCsv) {
   EXPECT_EQ(three[7], "");
 }
 
-TEST_F(ExportTest, MalformedCsvNamesTheLineAndImportsNothing) {
+TEST_P(ExportTest, MalformedCsvNamesTheLineAndImportsNothing) {
   const std::string bad = path("bad.csv");
   writeFileBytes(bad, "tier,label,start_ms,end_ms\nturns,a,100,200\nturns,b,3x0,400\n");
   try {
@@ -168,11 +183,11 @@ TEST_F(ExportTest, MalformedCsvNamesTheLineAndImportsNothing) {
     EXPECT_NE(std::string(e.what()).find("no column 'end_ms'"), std::string::npos) << e.what();
   }
   // A SQLite file is not CSV.
-  EXPECT_THROW(TrialCsv(db_).importAnnotations(other_, file_), std::runtime_error);
+  EXPECT_THROW(TrialCsv(db_).importAnnotations(other_, sqliteFile()), std::runtime_error);
   EXPECT_EQ(annotationCount(other_), 0);
 }
 
-TEST_F(ExportTest, EafRoundTripKeepsEveryAnnotation) {
+TEST_P(ExportTest, EafRoundTripKeepsEveryAnnotation) {
   const std::string out = path("trial.eaf");
   EXPECT_EQ(EafFile(db_).exportTrial(trial_, out).written, 5);
   const std::string xml = readFileBytes(out);
@@ -181,7 +196,7 @@ TEST_F(ExportTest, EafRoundTripKeepsEveryAnnotation) {
   EXPECT_NE(xml.find("xsi:noNamespaceSchemaLocation=\"http://www.mpi.nl/tools/elan/EAFv3.0.xsd\""), std::string::npos);
   EXPECT_NE(xml.find("TIME_UNITS=\"milliseconds\""), std::string::npos);
   EXPECT_NE(
-      xml.find("RELATIVE_MEDIA_URL=\"./study.sqlite-media/trial-" + std::to_string(trial_) + "-robot_camera.avi\""),
+      xml.find("RELATIVE_MEDIA_URL=\"./" + mediaFolder_ + "/trial-" + std::to_string(trial_) + "-robot_camera.avi\""),
       std::string::npos);
   // HEADER before TIME_ORDER before the first TIER before LINGUISTIC_TYPE before CONSTRAINT.
   EXPECT_LT(xml.find("<HEADER"), xml.find("<TIME_ORDER"));
@@ -199,7 +214,7 @@ TEST_F(ExportTest, EafRoundTripKeepsEveryAnnotation) {
   EXPECT_EQ(keys(AnnotationDao(db_.connection()).annotations(other_)), keys(original));
 }
 
-TEST_F(ExportTest, EafLogTiersHoldActionsFaceAndBeats) {
+TEST_P(ExportTest, EafLogTiersHoldActionsFaceAndBeats) {
   const std::string out = path("trial.eaf");
   EafFile(db_).exportTrial(trial_, out);
   std::vector<AnnotationRow> logs;
@@ -225,7 +240,7 @@ TEST_F(ExportTest, EafLogTiersHoldActionsFaceAndBeats) {
   EXPECT_EQ(beats[0], std::make_tuple(std::string("beat"), int64_t(1200), int64_t(1240)));
 }
 
-TEST_F(ExportTest, EafWrittenByElanImports) {
+TEST_P(ExportTest, EafWrittenByElanImports) {
   EXPECT_EQ(EafFile(db_).importInto(other_, kData + "coded_by_elan.eaf").imported, 3);
   const auto rows = AnnotationDao(db_.connection()).annotations(other_);
   std::multiset<AnnotationKey> expected = {
@@ -236,7 +251,7 @@ TEST_F(ExportTest, EafWrittenByElanImports) {
   EXPECT_EQ(keys(rows), expected);
 }
 
-TEST_F(ExportTest, MalformedEafNamesFileAndLineAndImportsNothing) {
+TEST_P(ExportTest, MalformedEafNamesFileAndLineAndImportsNothing) {
   const std::string bad = path("bad.eaf");
   const std::string good = readFileBytes(kData + "coded_by_elan.eaf");
   auto expectError = [&](const std::string& content, const std::string& needle) {
@@ -262,11 +277,11 @@ TEST_F(ExportTest, MalformedEafNamesFileAndLineAndImportsNothing) {
   badTime.replace(badTime.find("TIME_VALUE=\"2980\""), 17, "TIME_VALUE=\"soon\"");
   expectError(badTime, ":9: <TIME_SLOT ts2>: TIME_VALUE 'soon'");
   // A SQLite database is not an EAF file.
-  expectError(readFileBytes(file_), "is an SQLite database, not an ELAN .eaf file");
+  expectError(readFileBytes(sqliteFile()), "is an SQLite database, not an ELAN .eaf file");
   EXPECT_EQ(annotationCount(other_), 0);
 }
 
-TEST_F(ExportTest, BorisProjectHasTheVideoAndCodedEvents) {
+TEST_P(ExportTest, BorisProjectHasTheVideoAndCodedEvents) {
   const std::string out = path("trial.boris");
   // 5 coded events; with the log: 6 action runs x 2 + face start/stop 2 + 2 beats + 5 annotations x 2 = 26.
   EXPECT_EQ(BorisExport(db_).exportTrial(trial_, out).written, 5);
@@ -278,7 +293,8 @@ TEST_F(ExportTest, BorisProjectHasTheVideoAndCodedEvents) {
   EXPECT_EQ(observation["type"].toString(), "MEDIA");
   const QJsonArray files = observation["file"].toObject()["1"].toArray();
   ASSERT_EQ(files.size(), 1);
-  EXPECT_TRUE(files[0].toString().endsWith(QString("/study.sqlite-media/trial-%1-robot_camera.avi").arg(trial_)));
+  EXPECT_TRUE(files[0].toString().endsWith(
+      QString("/%1/trial-%2-robot_camera.avi").arg(QString::fromStdString(mediaFolder_)).arg(trial_)));
   const QJsonArray events = observation["events"].toArray();
   ASSERT_EQ(events.size(), 26);
   double previous = -1;
@@ -301,7 +317,7 @@ TEST_F(ExportTest, BorisProjectHasTheVideoAndCodedEvents) {
   EXPECT_TRUE(hideFace);
 }
 
-TEST_F(ExportTest, PupilGazeImportPlacesSamplesOnTheTrialClock) {
+TEST_P(ExportTest, PupilGazeImportPlacesSamplesOnTheTrialClock) {
   PupilGazeImport::Options options;
   options.pupilTimeAtTrialStart_s = 5012.0;
   const auto result = PupilGazeImport(db_).importInto(other_, kData + "gaze_positions.csv", options);
@@ -335,7 +351,7 @@ TEST_F(ExportTest, PupilGazeImportPlacesSamplesOnTheTrialClock) {
   }
 }
 
-TEST_F(ExportTest, PupilGazeUsesTheSyncEventWhenNoStartIsGiven) {
+TEST_P(ExportTest, PupilGazeUsesTheSyncEventWhenNoStartIsGiven) {
   // The eye tracker logged Pupil time 5013.0 s at trial time 1000 ms: trial start = 5012.0 s.
   EventDao(db_.connection()).insert(other_, 1000, "pupil_sync", 0, R"({"pupil_time_s":5013.0})");
   const auto result = PupilGazeImport(db_).importInto(other_, kData + "gaze_positions.csv", {});
@@ -343,7 +359,7 @@ TEST_F(ExportTest, PupilGazeUsesTheSyncEventWhenNoStartIsGiven) {
   EXPECT_EQ(EventDao(db_.connection()).events(other_, "gaze")[0].t_ms, 250);
 }
 
-TEST_F(ExportTest, MalformedPupilFileImportsNothing) {
+TEST_P(ExportTest, MalformedPupilFileImportsNothing) {
   const std::string bad = path("gaze_positions.csv");
   writeFileBytes(
       bad,
@@ -385,6 +401,7 @@ class CodedTrackTest : public ExportTest {
  protected:
   void SetUp() override {
     ExportTest::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
     QSqlQuery(db_.connection()).exec("DELETE FROM annotation");
     CodingDao dao(db_);
     auto add = [&](const std::string& coder, const std::string& label, int64_t s, int64_t e,
@@ -407,7 +424,7 @@ class CodedTrackTest : public ExportTest {
   }
   std::string video() const {
     return QDir::cleanPath(
-               QString::fromStdString(path("study.sqlite-media/trial-" + std::to_string(trial_) + "-robot_camera.avi")))
+               QString::fromStdString(path(mediaFolder_ + "/trial-" + std::to_string(trial_) + "-robot_camera.avi")))
         .toStdString();
   }
   int64_t third_ = 0;
@@ -436,7 +453,7 @@ TEST(TrialTracks, ActionRunsAndFaceHiddenIntervalsWorkedByHand) {
   EXPECT_EQ(recordEnd_ms(frames, events), 1400);
 }
 
-TEST_F(CodedTrackTest, EafRoundTripOfCodedTracksKeepsCodersLabelsTimesInstantsAndComments) {
+TEST_P(CodedTrackTest, EafRoundTripOfCodedTracksKeepsCodersLabelsTimesInstantsAndComments) {
   const std::string out = path("coded.eaf");
   EXPECT_EQ(EafFile(db_).exportTrial(trial_, out).written, 5);
   const std::string xml = readFileBytes(out);
@@ -467,16 +484,16 @@ TEST_F(CodedTrackTest, EafRoundTripOfCodedTracksKeepsCodersLabelsTimesInstantsAn
   }
 }
 
-TEST_F(CodedTrackTest, EafReferencesTheVideosRelativelyOrCopiesThemWithMedia) {
+TEST_P(CodedTrackTest, EafReferencesTheVideosRelativelyOrCopiesThemWithMedia) {
   // An external room video that started 2.5 s before the trial, and one that is missing.
   QDir(QString::fromStdString(path(""))).mkpath("room");
   writeFileBytes(path("room/cam.mp4"), "not really a video");
-  CodingDao(db_).insertVideoLink({0, trial_, "room/cam.mp4", -2500, "room camera"});
-  CodingDao(db_).insertVideoLink({0, trial_, "gone.mp4", 0, ""});
+  CodingDao(db_).insertVideoLink({0, trial_, linkPath("room/cam.mp4"), -2500, "room camera"});
+  CodingDao(db_).insertVideoLink({0, trial_, linkPath("gone.mp4"), 0, ""});
   // Another video of the same name, from another folder.
   QDir(QString::fromStdString(path(""))).mkpath("hall");
   writeFileBytes(path("hall/cam.mp4"), "another camera");
-  CodingDao(db_).insertVideoLink({0, trial_, "hall/cam.mp4", 0, "hall"});
+  CodingDao(db_).insertVideoLink({0, trial_, linkPath("hall/cam.mp4"), 0, "hall"});
   QDir(QString::fromStdString(path(""))).mkpath("exports");
   const std::string out = path("exports/trial.eaf");
   const ExportResult referenced = EafFile(db_).exportTrial(trial_, out);
@@ -486,7 +503,7 @@ TEST_F(CodedTrackTest, EafReferencesTheVideosRelativelyOrCopiesThemWithMedia) {
   EXPECT_NE(referenced.warnings[0].find(path("gone.mp4") + " does not exist"), std::string::npos);
   std::string xml = readFileBytes(out);
   const std::string name = "trial-" + std::to_string(trial_) + "-robot_camera.avi";
-  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"../study.sqlite-media/" + name + "\""), std::string::npos);
+  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"../" + mediaFolder_ + "/" + name + "\""), std::string::npos);
   EXPECT_NE(xml.find("MEDIA_URL=\"" + QUrl::fromLocalFile(QString::fromStdString(video())).toString().toStdString()),
             std::string::npos);
   EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"../room/cam.mp4\" TIME_ORIGIN=\"2500\""), std::string::npos) << xml;
@@ -509,7 +526,7 @@ TEST_F(CodedTrackTest, EafReferencesTheVideosRelativelyOrCopiesThemWithMedia) {
   EXPECT_EQ(progress.back(), std::make_pair(int64_t(5), int64_t(5)));
 }
 
-TEST_F(CodedTrackTest, ImportingTheSameFileTwiceIsRefusedOrReplacesOnRequest) {
+TEST_P(CodedTrackTest, ImportingTheSameFileTwiceIsRefusedOrReplacesOnRequest) {
   const std::string out = path("coded.eaf");
   EafFile(db_).exportTrial(trial_, out);
   EXPECT_EQ(EafFile(db_).importInto(third_, out).imported, 5);
@@ -560,7 +577,7 @@ TEST_F(CodedTrackTest, ImportingTheSameFileTwiceIsRefusedOrReplacesOnRequest) {
   EXPECT_EQ(TrialCsv(db_).importAnnotations(third_, csv, replace).replaced, 3);
 }
 
-TEST_F(CodedTrackTest, CsvImportTakesCommentsAndDefaultsTierAndCoder) {
+TEST_P(CodedTrackTest, CsvImportTakesCommentsAndDefaultsTierAndCoder) {
   const std::string csv = path("hand.csv");
   writeFileBytes(csv, "label,start_ms,end_ms,comment\nhuman drumming turn,4100,5200,\"loud, fast\"\nnote,300,300,\n");
   ImportOptions options;
@@ -575,7 +592,7 @@ TEST_F(CodedTrackTest, CsvImportTakesCommentsAndDefaultsTierAndCoder) {
             path("bad.csv") + ":2: end_ms 200 before start_ms 300 (or negative time)");
 }
 
-TEST_F(CodedTrackTest, BorisExportNamesTheVideoAndCarriesTheCodedEvents) {
+TEST_P(CodedTrackTest, BorisExportNamesTheVideoAndCarriesTheCodedEvents) {
   CodingDao(db_).ensureScheme("exports");
   const std::string out = path("coded.boris");
   EXPECT_EQ(BorisExport(db_).exportTrial(trial_, out).written, 5);
@@ -626,7 +643,7 @@ TEST_F(CodedTrackTest, BorisExportNamesTheVideoAndCarriesTheCodedEvents) {
   EXPECT_EQ(observation["type"].toString(), "LIVE");
 }
 
-TEST_F(CodedTrackTest, BorisRoundTripImportsTheCodedEventsWithoutTheLog) {
+TEST_P(CodedTrackTest, BorisRoundTripImportsTheCodedEventsWithoutTheLog) {
   const std::string out = path("coded.boris");
   BorisExport(db_).exportTrial(trial_, out);
   EXPECT_EQ(BorisImport(db_).importInto(third_, out).imported, 5);
@@ -634,7 +651,7 @@ TEST_F(CodedTrackTest, BorisRoundTripImportsTheCodedEventsWithoutTheLog) {
   EXPECT_THROW(BorisImport(db_).importInto(third_, out), DuplicateImportError);
 }
 
-TEST_F(CodedTrackTest, ABorisProjectCodedElsewhereImportsAsACodersTrack) {
+TEST_P(CodedTrackTest, ABorisProjectCodedElsewhereImportsAsACodersTrack) {
   const std::string file = path("lab.boris");
   const std::string head = R"({"project_format_version": "7.0",
  "behaviors_conf": {"0": {"code": "peek", "type": "State event", "key": "p"},
@@ -668,3 +685,6 @@ TEST_F(CodedTrackTest, ABorisProjectCodedElsewhereImportsAsACodersTrack) {
               ": the project has 2 observations; name the one to import (a, b)");
   EXPECT_EQ(annotationCount(other_), 0);
 }
+
+EIHA_ON_EVERY_BACKEND(ExportTest);
+EIHA_ON_EVERY_BACKEND(CodedTrackTest);

@@ -1,7 +1,8 @@
 // The Recorder: what it writes per step (frames, neighbours, experiences,
 // events, video), batching, the trial's status over its life, and the faults:
 // disk full (size quota and a real tiny filesystem), concurrent recorders, and
-// crash recovery that must not touch a trial another recorder is still writing.
+// crash recovery that must not touch a trial another recorder is still writing;
+// on SQLite files and on a real PostgreSQL server.
 
 #include <gtest/gtest.h>
 #include <sys/mount.h>
@@ -33,8 +34,22 @@ using eiha::testing::syntheticSnapshot;
 
 namespace {
 
-class RecorderTest : public eiha::testing::StoreTest {
+class RecorderTest : public eiha::testing::BackendTest {
  protected:
+  /// Default recorder options, media kept in the temporary folder.
+  Recorder::Options recorderOptions() const {
+    Recorder::Options options;
+    options.store = storeOptions();
+    return options;
+  }
+  /// A recorder thread that sleeps until the trial ends (a flush interval of an
+  /// hour), so everything handed over waits in the queue, with room for 10 camera frames.
+  Recorder::Options roomForTenCameraFrames() const {
+    Recorder::Options options = recorderOptions();
+    options.flushInterval = std::chrono::hours(1);
+    options.maxPendingVideoFrames = 10;
+    return options;
+  }
   SensorLayout layout_ = SensorLayout::paperDefault();
   TrialStart start_{"turn-taking",
                     "P07",
@@ -45,26 +60,17 @@ class RecorderTest : public eiha::testing::StoreTest {
                     "first session"};
 };
 
-/// A recorder thread that sleeps until the trial ends (a flush interval of an
-/// hour), so everything handed over waits in the queue, with room for 10 camera frames.
-Recorder::Options roomForTenCameraFrames() {
-  Recorder::Options options;
-  options.flushInterval = std::chrono::hours(1);
-  options.maxPendingVideoFrames = 10;
-  return options;
-}
-
 void recordSteps(Recorder& recorder, const SensorLayout& layout, int64_t from, int64_t to) {
   for (int64_t step = from; step < to; ++step) recorder.step(syntheticSnapshot(layout, step));
 }
 
 }  // namespace
 
-TEST_F(RecorderTest, RecordsACompleteTrial) {
-  const std::string file = path("study.sqlite");
+TEST_P(RecorderTest, RecordsACompleteTrial) {
+  const std::string file = store();
   int64_t trialId = 0;
   {
-    Recorder recorder(file);
+    Recorder recorder(file, recorderOptions());
     trialId = recorder.startTrial(start_, layout_);
     recordSteps(recorder, layout_, 0, 120);
     recorder.event({1500, "beat", 0.75, R"({"source":"midi"})"});
@@ -173,9 +179,9 @@ TEST_F(RecorderTest, RecordsACompleteTrial) {
   EXPECT_EQ(events[1].detailJson, "{}");
 }
 
-TEST_F(RecorderTest, CommitsWithoutBeingAskedWithinHalfASecond) {
-  const std::string file = path("study.sqlite");
-  Recorder recorder(file);
+TEST_P(RecorderTest, CommitsWithoutBeingAskedWithinHalfASecond) {
+  const std::string file = store();
+  Recorder recorder(file, recorderOptions());
   const int64_t trialId = recorder.startTrial(start_, layout_);
   recordSteps(recorder, layout_, 0, 5);
   Database reader;
@@ -186,11 +192,11 @@ TEST_F(RecorderTest, CommitsWithoutBeingAskedWithinHalfASecond) {
   EXPECT_TRUE(QTest::qWaitFor([&] { return FrameDao(reader.connection()).frameCount(trialId) == 5; }, 1500));
 }
 
-TEST_F(RecorderTest, StoppingBeforeTheTrialEndsMarksItInterrupted) {
-  const std::string file = path("study.sqlite");
+TEST_P(RecorderTest, StoppingBeforeTheTrialEndsMarksItInterrupted) {
+  const std::string file = store();
   int64_t trialId = 0;
   {
-    Recorder recorder(file);
+    Recorder recorder(file, recorderOptions());
     trialId = recorder.startTrial(start_, layout_);
     recordSteps(recorder, layout_, 0, 30);
   }
@@ -202,18 +208,19 @@ TEST_F(RecorderTest, StoppingBeforeTheTrialEndsMarksItInterrupted) {
   EXPECT_EQ(FrameDao(db.connection()).frameCount(trialId), 30);
 }
 
-TEST_F(RecorderTest, OpenFailureIsReportedWithTheFileName) {
-  const std::string file = path("no-such-folder/study.sqlite");
+TEST_P(RecorderTest, OpenFailureIsReportedWithTheFileName) {
+  const std::string file = onPostgresql() ? store() + "_missing" : path("no-such-folder/study.sqlite");
   try {
-    Recorder recorder(file);
+    Recorder recorder(file, recorderOptions());
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find(file), std::string::npos) << error.what();
   }
 }
 
-TEST_F(RecorderTest, DiskQuotaFullStopsCleanlyAndKeepsWhatWasWritten) {
-  const std::string file = path("study.sqlite");
+TEST_P(RecorderTest, DiskQuotaFullStopsCleanlyAndKeepsWhatWasWritten) {
+  EIHA_SQLITE_ONLY("the size quota is SQLite's max_page_count");
+  const std::string file = store();
   int64_t trialId = 0;
   std::string message;
   int failures = 0;
@@ -250,7 +257,8 @@ TEST_F(RecorderTest, DiskQuotaFullStopsCleanlyAndKeepsWhatWasWritten) {
   }
 }
 
-TEST_F(RecorderTest, RealFullFilesystemStopsCleanly) {
+TEST_P(RecorderTest, RealFullFilesystemStopsCleanly) {
+  EIHA_SQLITE_ONLY("the database file sits on the full filesystem");
   // A 1 MiB tmpfs: needs the right to mount (root in the test machine); skipped otherwise.
   const std::string mountPoint = path("tiny");
   ASSERT_EQ(::mkdir(mountPoint.c_str(), 0700), 0);
@@ -262,7 +270,7 @@ TEST_F(RecorderTest, RealFullFilesystemStopsCleanly) {
   const std::string file = mountPoint + "/study.sqlite";
   int64_t trialId = 0;
   {
-    Recorder recorder(file);
+    Recorder recorder(file, recorderOptions());
     trialId = recorder.startTrial(start_, layout_);
     recordSteps(recorder, layout_, 0, 50);
     ASSERT_TRUE(recorder.flush());
@@ -281,15 +289,15 @@ TEST_F(RecorderTest, RealFullFilesystemStopsCleanly) {
   for (size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(rows[i].step, static_cast<int64_t>(i));
 }
 
-TEST_F(RecorderTest, ParallelRecordersOnOneFileLoseNothing) {
-  const std::string file = path("study.sqlite");
+TEST_P(RecorderTest, ParallelRecordersOnOneFileLoseNothing) {
+  const std::string file = store();
   constexpr int kRecorders = 4;
   constexpr int kSteps = 400;
   std::vector<int64_t> ids(kRecorders);
   std::vector<std::thread> threads;
   for (int r = 0; r < kRecorders; ++r) {
     threads.emplace_back([&, r] {
-      Recorder recorder(file);
+      Recorder recorder(file, recorderOptions());
       TrialStart start = start_;
       start.participant = "P" + std::to_string(r);
       ids[r] = recorder.startTrial(start, layout_);
@@ -310,11 +318,11 @@ TEST_F(RecorderTest, ParallelRecordersOnOneFileLoseNothing) {
   }
 }
 
-TEST_F(RecorderTest, RecordsVideoWithFrameTimes) {
-  const std::string file = path("study.sqlite");
+TEST_P(RecorderTest, RecordsVideoWithFrameTimes) {
+  const std::string file = store();
   int64_t trialId = 0;
   {
-    Recorder recorder(file);
+    Recorder recorder(file, recorderOptions());
     trialId = recorder.startTrial(start_, layout_);
     for (int i = 0; i < 12; ++i) {
       VideoImage image{64, 48, std::vector<uint8_t>(64 * 48 * 3, static_cast<uint8_t>(i * 20))};
@@ -328,7 +336,10 @@ TEST_F(RecorderTest, RecordsVideoWithFrameTimes) {
   const auto files = media.media(trialId);
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(files[0].kind, "robot_camera");
-  EXPECT_EQ(files[0].path, "study.sqlite-media/trial-" + std::to_string(trialId) + "-robot_camera.avi");
+  // Relative to the database file's folder on SQLite; absolute in the media folder on PostgreSQL.
+  const std::string name = "trial-" + std::to_string(trialId) + "-robot_camera.avi";
+  const std::string mediaFolder = onPostgresql() ? path("media") : path("study.sqlite-media");
+  EXPECT_EQ(files[0].path, onPostgresql() ? mediaFolder + "/" + name : "study.sqlite-media/" + name);
   EXPECT_EQ(files[0].width, 64);
   EXPECT_EQ(files[0].height, 48);
   ASSERT_TRUE(files[0].nominalFps);
@@ -336,20 +347,21 @@ TEST_F(RecorderTest, RecordsVideoWithFrameTimes) {
   const auto times = media.frameTimes(files[0].id);
   ASSERT_EQ(times.size(), 12u);
   for (int i = 0; i < 12; ++i) EXPECT_EQ(times[i], 1000 + i * 100 + (i % 3));
-  const std::string video = eiha::testing::readFileBytes(path(files[0].path));
+  const std::string videoFile = onPostgresql() ? files[0].path : path(files[0].path);
+  const std::string video = eiha::testing::readFileBytes(videoFile);
   ASSERT_GT(video.size(), 12u * 100);
   EXPECT_EQ(video.substr(0, 4), "RIFF");
   EXPECT_EQ(video.substr(8, 3), "AVI");
-  EXPECT_EQ(eiha::testing::permissions(path(files[0].path)), 0600u);
-  EXPECT_EQ(eiha::testing::permissions(path("study.sqlite-media")), 0700u);
+  EXPECT_EQ(eiha::testing::permissions(videoFile), 0600u);
+  EXPECT_EQ(eiha::testing::permissions(mediaFolder), 0700u);
 }
 
-TEST_F(RecorderTest, BackPressureDropsCameraFramesNeverSteps) {
+TEST_P(RecorderTest, BackPressureDropsCameraFramesNeverSteps) {
   // Everything handed over waits in the queue: exactly what a recorder that
   // cannot keep up sees. With room for 10 camera frames, frames 10..24 of 25
   // are dropped, one run of 15 (t = 1000 + 100 i ms, i = 10..24); every step
   // and event is kept.
-  const std::string file = path("study.sqlite");
+  const std::string file = store();
   int64_t trialId = 0;
   Recorder::Stats stats;
   {
@@ -386,11 +398,11 @@ TEST_F(RecorderTest, BackPressureDropsCameraFramesNeverSteps) {
   for (int i = 0; i < 10; ++i) EXPECT_EQ(times[i], 1000 + i * 100);
 }
 
-TEST_F(RecorderTest, WaitForWriterKeepsEveryCameraFrameOfAnOfflineRun) {
+TEST_P(RecorderTest, WaitForWriterKeepsEveryCameraFrameOfAnOfflineRun) {
   // The same 25 frames with room for 10, but an offline run that may wait: the
   // producer waits for the writer (woken although its flush interval is an hour)
   // and all 25 frames are written at t = 1000 + 100 i ms; nothing is dropped.
-  const std::string file = path("study.sqlite");
+  const std::string file = store();
   int64_t trialId = 0;
   Recorder::Stats stats;
   {
@@ -419,10 +431,10 @@ TEST_F(RecorderTest, WaitForWriterKeepsEveryCameraFrameOfAnOfflineRun) {
   for (int i = 0; i < 25; ++i) EXPECT_EQ(times[i], 1000 + i * 100);
 }
 
-TEST_F(RecorderTest, CameraFramesAreAcceptedAgainOnceWritten) {
+TEST_P(RecorderTest, CameraFramesAreAcceptedAgainOnceWritten) {
   // Two rounds of 15 frames with room for 10: each round drops 5, and the
   // frames written in between make room again (two runs, two events).
-  const std::string file = path("study.sqlite");
+  const std::string file = store();
   int64_t trialId = 0;
   {
     Recorder recorder(file, roomForTenCameraFrames());
@@ -447,3 +459,5 @@ TEST_F(RecorderTest, CameraFramesAreAcceptedAgainOnceWritten) {
   EXPECT_EQ(dropped[0].detailJson, R"({"frames":5,"from_ms":1000,"to_ms":1400})");
   EXPECT_EQ(dropped[1].detailJson, R"({"frames":5,"from_ms":11000,"to_ms":11400})");
 }
+
+EIHA_ON_EVERY_BACKEND(RecorderTest);

@@ -1,14 +1,20 @@
 // Merging study databases: every table that belongs to a trial comes along with
 // renumbered ids, media files are copied, the study-wide coding scheme and
 // coders are added once, and a second merge of the same input adds nothing.
+// Copying between an SQLite file and a real PostgreSQL server, both ways, the same.
 
 #include <gtest/gtest.h>
 
 #include <QDir>
 #include <QFile>
 
+#include "sessions/coding_dao.h"
 #include "sessions/database.h"
+#include "sessions/frame_dao.h"
+#include "sessions/media_dao.h"
 #include "sessions/study_merge.h"
+#include "sessions/trial_dao.h"
+#include "tests/support/postgres_server.h"
 #include "sessions/sql_util.h"
 #include "tests/sessions/support_store.h"
 
@@ -130,6 +136,103 @@ TEST_F(StudyMergeTest, RefusesANonDatabaseAndTheOutputItself) {
   EXPECT_NE(errorOf([&] { mergeStudy(out, path("out.sqlite")); }).find("is the output database itself"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { mergeStudy(out, path("missing.sqlite")); }).find("missing.sqlite: no such file"),
+            std::string::npos);
+}
+
+/// Copies between an SQLite file and the test's PostgreSQL server.
+class StudyCopyTest : public StudyMergeTest {
+ protected:
+  void SetUp() override {
+    StudyMergeTest::SetUp();
+    server_ = eiha::testing::PostgresServer::shared();
+    if (!server_) GTEST_SKIP() << "no PostgreSQL server for the test: " << eiha::testing::PostgresServer::sharedError();
+    url_ = server_->createDatabase();
+  }
+  void TearDown() override {
+    if (server_ && !url_.empty()) server_->dropDatabase(url_);
+  }
+  eiha::testing::PostgresServer* server_ = nullptr;
+  std::string url_;
+};
+
+TEST_F(StudyCopyTest, CopiesWholeTrialsIntoPostgresqlAndBackWithoutDuplicating) {
+  const std::string input = makeInput();
+  Database lab;
+  lab.openOrThrow(url_);
+  // One trial already there, so the input's trials become 2 and 3.
+  execOrThrow(lab.connection(), "INSERT INTO trial(study, started_at, status) VALUES ('other', 'x', 'complete')");
+
+  const MergeReport first = copyStudy(input, lab);
+  EXPECT_EQ(first.copied, 2);
+  EXPECT_EQ(first.skipped, 0);
+  EXPECT_TRUE(first.warnings.empty());
+  const auto trials = TrialDao(lab.connection()).all();
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[1].id, 2);
+  EXPECT_EQ(trials[1].condition, "stm");
+  EXPECT_EQ(trials[1].seed, 18446744073709551615ull);
+  EXPECT_EQ(trials[1].outcomeJson, "{\"x\":1}");
+  EXPECT_EQ(trials[2].id, 3);
+  EXPECT_EQ(trials[2].status, "aborted");
+  EXPECT_EQ(scalar(lab, "SELECT recorder_token FROM trial WHERE id = 2").toString(), "tok-1");
+  EXPECT_EQ(scalar(lab, "SELECT count(*) FROM sensor WHERE trial_id = 2").toInt(), 1);
+  QSqlQuery raw(lab.connection());
+  ASSERT_TRUE(raw.exec("SELECT raw, quantised FROM frame WHERE trial_id = 2 ORDER BY step"));
+  ASSERT_TRUE(raw.next());
+  EXPECT_EQ(raw.value(0).toByteArray(), QByteArray("\x01\x02", 2));
+  EXPECT_EQ(raw.value(1).toByteArray(), QByteArray("\x03", 1));
+  ASSERT_TRUE(raw.next());
+  EXPECT_EQ(raw.value(0).toByteArray(), QByteArray("\x04\x05", 2));
+  EXPECT_EQ(scalar(lab, "SELECT reward FROM frame WHERE trial_id = 2 AND step = 1").toDouble(), 0.25);
+  EXPECT_EQ(scalar(lab, "SELECT experience_id FROM neighbour WHERE trial_id = 2").toInt(), 4);
+  EXPECT_EQ(scalar(lab, "SELECT id FROM experience WHERE trial_id = 2").toInt(), 4);
+  EXPECT_EQ(scalar(lab, "SELECT kind FROM event WHERE trial_id = 2").toString(), "beat");
+  EXPECT_EQ(scalar(lab, "SELECT kind FROM event WHERE trial_id = 3").toString(), "marker");
+  // PostgreSQL has no folder: the media file beside the input is referenced where it is.
+  const std::string video = path("in") + "/study.sqlite-media/trial-1-robot_camera.avi";
+  EXPECT_EQ(scalar(lab, "SELECT path FROM media WHERE trial_id = 2").toString().toStdString(), video);
+  EXPECT_EQ(scalar(lab, "SELECT count(*) FROM media_frame f JOIN media m ON m.id = f.media_id WHERE m.trial_id = 2")
+                .toInt(),
+            2);
+  EXPECT_EQ(scalar(lab, "SELECT path FROM video_link WHERE trial_id = 2").toString().toStdString(),
+            path("in") + "/scene.mp4");
+  EXPECT_EQ(scalar(lab, "SELECT count(*) FROM annotation a JOIN annotation_import i ON i.id = a.import_id "
+                        "WHERE a.trial_id = 2 AND i.trial_id = 2 AND a.start_ms = 0")
+                .toInt(),
+            1);
+  EXPECT_EQ(scalar(lab, "SELECT count(*) FROM annotation WHERE trial_id = 2 AND import_id IS NULL").toInt(), 1);
+  EXPECT_EQ(CodingDao(lab).coders(), (std::vector<std::string>{"ana"}));
+  EXPECT_EQ(CodingDao(lab).codes("pilot").size(), 1u);
+
+  const MergeReport again = copyStudy(input, lab);
+  EXPECT_EQ(again.copied, 0);
+  EXPECT_EQ(again.skipped, 2);
+  EXPECT_EQ(scalar(lab, "SELECT count(*) FROM trial").toInt(), 3);
+  EXPECT_EQ(scalar(lab, "SELECT count(*) FROM frame").toInt(), 2);
+  EXPECT_EQ(scalar(lab, "SELECT count(*) FROM annotation").toInt(), 2);
+
+  // And back into a new file: all three trials, renumbered 1..3, the media reference kept.
+  Database back;
+  back.openOrThrow(path("back.sqlite"));
+  const MergeReport home = copyStudy(lab, back);
+  EXPECT_EQ(home.copied, 3);
+  EXPECT_EQ(scalar(back, "SELECT group_concat(id || ':' || study || ':' || seed, ',') FROM trial").toString(),
+            "1:other:0,2:pilot:18446744073709551615,3:pilot:5");
+  EXPECT_EQ(scalar(back, "SELECT group_concat(hex(raw), ',') FROM frame WHERE trial_id = 2").toString(), "0102,0405");
+  EXPECT_EQ(scalar(back, "SELECT path FROM media WHERE trial_id = 2").toString().toStdString(), video);
+  EXPECT_EQ(MediaDao(back.connection()).frameTimes(scalar(back, "SELECT id FROM media").toLongLong()),
+            (std::vector<int64_t>{0, 100}));
+  EXPECT_EQ(scalar(back, "SELECT count(*) FROM annotation WHERE trial_id = 2").toInt(), 2);
+  EXPECT_EQ(copyStudy(lab, back).copied, 0);
+  EXPECT_EQ(copyStudy(url_, back).skipped, 3);
+  EXPECT_EQ(scalar(back, "SELECT count(*) FROM trial").toInt(), 3);
+}
+
+TEST_F(StudyCopyTest, RefusesToCopyADatabaseIntoItself) {
+  Database lab;
+  lab.openOrThrow(url_);
+  EXPECT_NE(errorOf([&] { copyStudy(url_, lab); }).find("is the output database itself"), std::string::npos);
+  EXPECT_NE(errorOf([&] { copyStudy(path("missing.sqlite"), lab); }).find("missing.sqlite: no such file"),
             std::string::npos);
 }
 
