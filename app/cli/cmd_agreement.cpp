@@ -25,7 +25,7 @@ const char* kUsage =
 
 int agreementCommand(const std::vector<std::string>& args) {
   Options options;
-  options.value("db", "study database (default ~/.local/share/eiha-workbench/sessions.sqlite)")
+  options.value("db", std::string(kDatabaseHelp) + " (default ~/.local/share/eiha-workbench/sessions.sqlite)")
       .value("trial", "trial id")
       .value("coders", "two coder names, A,B (A is the reference of precision and recall; 'proposed' = from the logs)")
       .value("grid-ms", "width of the time grid of Cohen's kappa", "100")
@@ -42,7 +42,7 @@ int agreementCommand(const std::vector<std::string>& args) {
   if (grid <= 0) throw UsageError("--grid-ms must be > 0");
   if (tolerance < 0) throw UsageError("--tolerance-ms must be >= 0");
   sessions::Database db;
-  db.openOrThrow(options.optional("db").value_or(app::defaultDatabasePath()));
+  db.openOrThrow(databaseOption(options, app::defaultDatabasePath()));
   const app::TrialAgreement agreement = app::trialAgreement(db, options.getInt("trial"), coders.substr(0, comma),
                                                             coders.substr(comma + 1), grid, tolerance);
   std::cout << app::formatAgreement(agreement);

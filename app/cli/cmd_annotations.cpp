@@ -27,13 +27,13 @@ std::string clockText(int64_t ms) {
 
 int annotationsCommand(const std::vector<std::string>& args) {
   Options options;
-  options.value("db", "study database (default ~/.local/share/eiha-workbench/sessions.sqlite)")
+  options.value("db", std::string(kDatabaseHelp) + " (default ~/.local/share/eiha-workbench/sessions.sqlite)")
       .value("trial", "id of the trial (see eiha trials)")
       .value("coder", "only this coder's events");
   if (!options.parse(args, kUsage)) return 0;
   const int64_t trial = options.getInt("trial");
   sessions::Database db;
-  db.openOrThrow(options.optional("db").value_or(app::defaultDatabasePath()));
+  db.openOrThrow(databaseOption(options, app::defaultDatabasePath()));
   sessions::TrialDao(db.connection()).get(trial);
   const auto coder = options.optional("coder");
   const auto events = sessions::CodingDao(db).events(trial, coder);

@@ -27,7 +27,7 @@ int experimentCommand(const std::vector<std::string>& args) {
   Options options;
   declareRunOptions(options, {});
   options.value("samples", "permutation-test samples", "1000")
-      .value("db", "record every trial into this study database (SQLite)")
+      .value("db", std::string("record every trial into this ") + kDatabaseHelp)
       .value("csv", "write one row per trial to this CSV file")
       .value("shard", "run only part I of N of the trial list (same seeds as the whole run); merge with eiha merge")
       .value("diagnostics",
@@ -38,7 +38,7 @@ int experimentCommand(const std::vector<std::string>& args) {
   eiha::app::ExperimentConfig config = experimentConfigFrom(options, {});
   const int samples = options.getInt("samples");
   if (samples < 1) throw UsageError("--samples must be >= 1");
-  config.dbPath = options.optional("db").value_or("");
+  config.dbPath = databaseOption(options, "");
   const std::optional<std::string> diagnosticsDir = options.optional("diagnostics");
   config.diagnostics = diagnosticsDir.has_value();
   if (const auto shard = options.optional("shard")) {

@@ -22,7 +22,7 @@ const char* kUsage =
 
 int exportCommand(const std::vector<std::string>& args) {
   Options options;
-  options.value("db", "study database (default ~/.local/share/eiha-workbench/sessions.sqlite)")
+  options.value("db", std::string(kDatabaseHelp) + " (default ~/.local/share/eiha-workbench/sessions.sqlite)")
       .value("trial", "id of the trial (see eiha trials)")
       .value("format", "frames-csv, events-csv, annotations-csv, experiences-csv, eaf or boris")
       .value("out", "file to write")
@@ -32,7 +32,7 @@ int exportCommand(const std::vector<std::string>& args) {
   const std::string format = options.get("format");
   const std::string out = options.get("out");
   sessions::Database db;
-  db.openOrThrow(options.optional("db").value_or(app::defaultDatabasePath()));
+  db.openOrThrow(databaseOption(options, app::defaultDatabasePath()));
   int64_t count = 0;
   std::string what;
   if (format == "frames-csv") {

@@ -24,7 +24,7 @@ const char* kUsage =
 
 int importCommand(const std::vector<std::string>& args) {
   Options options;
-  options.value("db", "study database (default ~/.local/share/eiha-workbench/sessions.sqlite)")
+  options.value("db", std::string(kDatabaseHelp) + " (default ~/.local/share/eiha-workbench/sessions.sqlite)")
       .value("trial", "id of the trial (see eiha trials)")
       .value("format", "eaf, boris, annotations-csv, events-csv or pupil-gaze")
       .value("coder", "coder of annotations that name none (for boris: of every event; default its subject)", "")
@@ -39,7 +39,7 @@ int importCommand(const std::vector<std::string>& args) {
   const int64_t trial = options.getInt("trial");
   const std::string format = options.get("format");
   sessions::Database db;
-  db.openOrThrow(options.optional("db").value_or(app::defaultDatabasePath()));
+  db.openOrThrow(databaseOption(options, app::defaultDatabasePath()));
   if (format == "eaf" || format == "boris" || format == "annotations-csv") {
     sessions::ImportOptions importOptions;
     importOptions.replace = options.has("replace");

@@ -25,7 +25,7 @@ const char* kUsage =
 
 int resultsCommand(const std::vector<std::string>& args) {
   Options options;
-  options.value("db", "study database (default ~/.local/share/eiha-workbench/sessions.sqlite)")
+  options.value("db", std::string(kDatabaseHelp) + " (default ~/.local/share/eiha-workbench/sessions.sqlite)")
       .value("source", "where the turns come from: logs, proposed, coder:NAME or consensus:A,B", "logs")
       .value("reference", "condition the others are tested against", "stm")
       .value("study", "only trials of this study")
@@ -50,7 +50,7 @@ int resultsCommand(const std::vector<std::string>& args) {
   request.studyName = options.optional("study");
 
   sessions::Database db;
-  db.openOrThrow(options.optional("db").value_or(app::defaultDatabasePath()));
+  db.openOrThrow(databaseOption(options, app::defaultDatabasePath()));
   const app::StudyReport report = app::buildStudyReport(db, request);
   std::cout << app::formatStudyReport(report);
   if (const auto csv = options.optional("csv")) {

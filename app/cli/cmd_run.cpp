@@ -33,7 +33,7 @@ void declareOptions(Options& options) {
       .value("partner", "simulated partner: teacher (the paper's trained teacher) or naive", "teacher")
       .value("robot", "robot: icub or fast (simulated, the timing profile), or yarp://NAMESERVER[/PREFIX] (the real iCub)",
              "icub")
-      .value("db", "record the trial into this study database (SQLite)")
+      .value("db", std::string("record the trial into this ") + kDatabaseHelp)
       .flag("real-time", "pace the trial with the wall clock (10 Hz) instead of running as fast as possible")
       .value("events", "write every trial event to this CSV file (t_ms,kind,value,detail)")
       .flag("keep-going", "run to the time limit even when both behaviours are learned");
@@ -122,7 +122,7 @@ int runCommand(const std::vector<std::string>& args) {
     eventCsv = std::make_unique<EventCsvWriter>(*path);
     observers.push_back(eventCsv.get());
   }
-  const eiha::app::TrialResult result = eiha::app::runTrial(config, options.optional("db").value_or(""), observers);
+  const eiha::app::TrialResult result = eiha::app::runTrial(config, databaseOption(options, ""), observers);
   std::cout << eiha::app::formatTrialSummary(result);
   return 0;
 }

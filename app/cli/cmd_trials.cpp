@@ -46,11 +46,11 @@ std::string durationText(const std::optional<int64_t>& ms) {
 
 int trialsCommand(const std::vector<std::string>& args) {
   Options options;
-  options.value("db", "study database (default ~/.local/share/eiha-workbench/sessions.sqlite)")
+  options.value("db", std::string(kDatabaseHelp) + " (default ~/.local/share/eiha-workbench/sessions.sqlite)")
       .value("study", "only trials of this study")
       .flag("json", "one JSON object per line instead of a table");
   if (!options.parse(args, kUsage)) return 0;
-  const std::string dbPath = options.optional("db").value_or(app::defaultDatabasePath());
+  const std::string dbPath = databaseOption(options, app::defaultDatabasePath());
   sessions::Database db;
   const sessions::OpenResult opened = db.openOrThrow(dbPath);
   if (opened.recoveredTrials > 0)

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "sessions/store_location.h"
+
 namespace eiha::cli {
 
 Options& Options::value(const std::string& name, const std::string& help, std::optional<std::string> defaultValue) {
@@ -105,6 +107,17 @@ eiha::devices::PartnerProfile partnerProfileOption(const Options& options) {
   const std::string name = options.get("partner");
   if (auto profile = eiha::devices::parsePartnerProfile(name)) return *profile;
   throw UsageError("--partner must be teacher or naive (got '" + name + "')");
+}
+
+std::string databaseOption(const Options& options, const std::string& fallback, const std::string& name) {
+  const std::optional<std::string> given = options.optional(name);
+  if (!given) return fallback;
+  try {
+    sessions::StoreLocation::parse(*given);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError("--" + name + ": " + error.what());
+  }
+  return *given;
 }
 
 uint64_t parseSeed(const std::string& text) {

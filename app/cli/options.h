@@ -24,6 +24,12 @@ eiha::devices::PartnerProfile partnerProfileOption(const Options& options);
 uint64_t parseSeed(const std::string& text);
 /// The --robot value (icub | fast); UsageError otherwise.
 std::string robotProfileOption(const Options& options);
+/// The help text of a --db option.
+inline constexpr const char* kDatabaseHelp =
+    "study database: FILE.sqlite or postgresql://user@host[:port]/dbname (password from ~/.pgpass or PGPASSWORD)";
+/// The study database named by `--name` (sessions::StoreLocation checks it; UsageError
+/// naming the URL when it is malformed), or `fallback` when the option is absent.
+std::string databaseOption(const Options& options, const std::string& fallback, const std::string& name = "db");
 
 /// Minimal `--name value` / `--flag` parser shared by the subcommands.
 /// Declare the options, then parse(); unknown options are a UsageError.

@@ -1,8 +1,6 @@
 #include "tests/app/support_local_slurm.h"
 
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <QDir>
@@ -15,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/loopback_port.h"
+
 namespace eiha::testing {
 namespace {
 
@@ -23,21 +23,6 @@ const QStringList kSearchPath = {"/usr/sbin", "/usr/bin", "/usr/local/sbin", "/u
 QString programPath(const QString& name) {
   const QString onPath = QStandardPaths::findExecutable(name);
   return onPath.isEmpty() ? QStandardPaths::findExecutable(name, kSearchPath) : onPath;
-}
-
-/// A TCP port on 127.0.0.1 nobody listens on right now.
-int freeLoopbackPort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t length = sizeof address;
-  int port = 0;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0)
-    port = ntohs(address.sin_port);
-  ::close(fd);
-  return port;
 }
 
 /// Runs a program to the end; its exit code and standard output + error.
