@@ -165,6 +165,7 @@ CodePage::CodePage(QWidget* parent) : QWidget(parent) {
   connect(coder_, &QComboBox::currentTextChanged, this, [this](const QString& name) {
     WorkbenchSettings::setValue(WorkbenchSettings::Coder, name.trimmed());
     cancelOpenEvent();
+    if (session_) session_->setCoder(name.trimmed().toStdString());
     refreshTracks();
     timeline_->setSelectedTrack(coderTrackKey());
   });
@@ -339,7 +340,12 @@ bool CodePage::openTrial(const QString& databasePath, qint64 trialId) {
     return false;
   }
   lastError_.clear();
+  session_->setCoder(coder().toStdString());
   connect(session_.get(), &CodeSession::changed, this, &CodePage::codingChanged);
+  connect(session_.get(), &CodeSession::changedElsewhere, this, [this] {
+    refreshTracks();
+    emit codingChanged();
+  });
   rejected_.assign(trial_->proposals.size(), false);
   const sessions::TrialRow& t = trial_->trial;
   title_->setText(tr("<b>Trial %1</b>: %2 / %3, condition %4, %5, %6")

@@ -20,6 +20,7 @@
 
 #include "app/runtime/results_plots.h"
 #include "app/runtime/results_tables.h"
+#include "app/workbench/open_study_dialog.h"
 #include "sessions/database.h"
 #include "sessions/trial_dao.h"
 
@@ -430,9 +431,8 @@ QStringList ResultsPage::exportPlots(const QString& directory) const {
 }
 
 void ResultsPage::chooseDatabase() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a study database"), QFileInfo(databasePath_).path(),
-                                                    tr("Study databases (*.sqlite *.db);;All files (*)"));
-  if (!path.isEmpty()) setDatabasePath(path);
+  OpenStudyDialog dialog(databasePath_, this);
+  if (dialog.exec() == QDialog::Accepted) setDatabasePath(dialog.location());
 }
 
 void ResultsPage::exportTablesInteractively() {

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "sessions/database.h"
+#include "sessions/store_location.h"
 #include "sessions/trial_dao.h"
 
 namespace eiha::app {
@@ -75,7 +76,8 @@ SessionBrowser::~SessionBrowser() {
 void SessionBrowser::refresh(const QString& databasePath) {
   databasePath_ = databasePath;
   const int generation = ++generation_;
-  if (databasePath.isEmpty() || !QFileInfo::exists(databasePath)) {
+  const bool onServer = sessions::StoreLocation::looksLikeUrl(databasePath.toStdString());
+  if (databasePath.isEmpty() || (!onServer && !QFileInfo::exists(databasePath))) {
     loading_ = false;
     list_->clear();
     status_->setText(tr("No database yet at %1: it is created when the first trial starts.").arg(databasePath));

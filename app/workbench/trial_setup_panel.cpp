@@ -21,6 +21,7 @@
 #include "app/workbench/robot_choice_widget.h"
 #include "app/workbench/workbench_settings.h"
 #include "devices/pupil_address.h"
+#include "sessions/store_location.h"
 
 namespace eiha::app {
 
@@ -87,6 +88,14 @@ QString checkDrumAddress(const QString& address) {
 QString checkDatabasePath(const QString& path) {
   const QString p = path.trimmed();
   if (p.isEmpty()) return QObject::tr("database path must not be empty");
+  if (sessions::StoreLocation::looksLikeUrl(p.toStdString())) {
+    try {
+      sessions::StoreLocation::parse(p.toStdString());
+    } catch (const std::invalid_argument& error) {
+      return QObject::tr("database: %1").arg(QString::fromUtf8(error.what()));
+    }
+    return {};  // whether the server answers shows when the trial starts
+  }
   const QFileInfo file(p);
   const QFileInfo folder(file.absolutePath());
   if (!folder.exists()) return QObject::tr("database: folder \"%1\" does not exist").arg(folder.filePath());

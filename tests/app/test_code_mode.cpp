@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTest>
@@ -284,6 +285,41 @@ TEST_F(CodeMode, OtherCodersAreReadOnlyAndHiddenWhenBlind) {
   EXPECT_EQ(page_->timeline()->track("coder:alice"), nullptr);
   EXPECT_EQ(page_->timeline()->track("proposed"), nullptr);
   EXPECT_NE(page_->timeline()->track("coder:bob"), nullptr);
+}
+
+TEST_F(CodeMode, TwoWindowsCodingTheSameTrialSeeEachOthersEventsWithinTwoSeconds) {
+  // A second window on the same trial (as a second process or desk would open it).
+  CodePage other;
+  other.resize(1400, 900);
+  other.show();
+  ASSERT_TRUE(other.openTrial(databasePath_, trialId_)) << other.lastError().toStdString();
+  other.setCoder("bob");
+  page_->setCoder("alice");
+  QElapsedTimer clock;
+  clock.start();
+  codeState(Qt::Key_R, 10, 20);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        const auto* alice = other.timeline()->track("coder:alice");
+        return alice && alice->items.size() == 1;
+      },
+      2000))
+      << "the other window did not show alice's new event within 2 s";
+  EXPECT_LE(clock.elapsed(), 2000);
+  EXPECT_FALSE(other.timeline()->track("coder:alice")->editable);
+  // And back: bob's event appears in alice's window.
+  other.setFocus();
+  other.setPlayhead(frameTimes_[40]);
+  other.pressCode(QString::fromUtf8(labels::kRobotDrumming.data(), int(labels::kRobotDrumming.size())));
+  other.setPlayhead(frameTimes_[50]);
+  other.pressCode(QString::fromUtf8(labels::kRobotDrumming.data(), int(labels::kRobotDrumming.size())));
+  ASSERT_EQ(other.coderEvents().size(), 1u);
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] {
+        const auto* bob = page_->timeline()->track("coder:bob");
+        return bob && bob->items.size() == 1;
+      },
+      2000));
 }
 
 TEST_F(CodeMode, ProposalsAcceptedAndRejectedWithOneKey) {

@@ -12,6 +12,8 @@
 #include <QDir>
 #include <QImage>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -19,6 +21,7 @@
 #include <QTableWidget>
 
 #include "app/workbench/main_window.h"
+#include "app/workbench/open_study_dialog.h"
 #include "app/workbench/results_page.h"
 #include "app/workbench/run_page.h"
 #include "app/workbench/trial_setup_panel.h"
@@ -171,3 +174,23 @@ TEST_F(ResultsMode, MissingDatabaseIsSaidAndNothingIsShown) {
 }
 
 }  // namespace
+
+// "Open study…" takes a file or a postgresql:// URL; a malformed URL is named in
+// the dialog and not accepted.
+TEST(OpenStudyDialog, TakesAFileOrAPostgresqlUrlAndNamesABadOne) {
+  eiha::app::OpenStudyDialog dialog(QStringLiteral("/data/study.sqlite"));
+  EXPECT_EQ(dialog.location(), "/data/study.sqlite");
+  dialog.show();
+  dialog.edit()->setText(QStringLiteral("postgresql://anna:secret@db.lab.example/turn_taking"));
+  dialog.okButton()->click();
+  EXPECT_TRUE(dialog.isVisible());
+  EXPECT_NE(dialog.result(), QDialog::Accepted);
+  EXPECT_TRUE(dialog.problem()->text().contains("'postgresql://anna:secret@db.lab.example/turn_taking'"))
+      << dialog.problem()->text().toStdString();
+  EXPECT_TRUE(dialog.problem()->text().contains("~/.pgpass or PGPASSWORD"));
+  dialog.edit()->setText(QStringLiteral("  postgresql://anna@db.lab.example:6543/turn_taking "));
+  EXPECT_TRUE(dialog.problem()->text().isEmpty());
+  dialog.okButton()->click();
+  EXPECT_EQ(dialog.result(), QDialog::Accepted);
+  EXPECT_EQ(dialog.location(), "postgresql://anna@db.lab.example:6543/turn_taking");
+}
