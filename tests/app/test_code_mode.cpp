@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <iostream>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
@@ -26,6 +27,7 @@
 #include "sessions/media_dao.h"
 #include "tests/app/support_code_trial.h"
 #include "tests/app/support_workbench_fixture.h"
+#include "tests/support/postgres_server.h"
 #include "widgets/coding_timeline.h"
 #include "widgets/video_player_view.h"
 
@@ -39,6 +41,8 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
  protected:
   void SetUp() override {
     WorkbenchTest::SetUp();
+    chooseDatabase();
+    if (IsSkipped() || HasFatalFailure()) return;
     trialId_ = eiha::app::testing::recordCodeTrial(databasePath_, kSteps);
     frameTimes_ = mediaFrameTimes("robot_camera");
     ASSERT_GT(frameTimes_.size(), 200u);
@@ -51,6 +55,8 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
     page_->setFocus();
   }
   void TearDown() override { delete page_; }
+  /// Where the trial is recorded: databasePath_ (the temporary folder's study.sqlite).
+  virtual void chooseDatabase() {}
 
   std::vector<int64_t> mediaFrameTimes(const std::string& kind) {
     eiha::sessions::Database database;
@@ -86,6 +92,26 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
   int64_t trialId_ = 0;
   std::vector<int64_t> frameTimes_;
   CodePage* page_ = nullptr;
+};
+
+/// The Code mode on a database of the test's own PostgreSQL server (recorded
+/// media kept in the temporary folder).
+class CodeModeOnPostgresql : public CodeMode {
+ protected:
+  void chooseDatabase() override {
+    server_ = eiha::testing::PostgresServer::shared();
+    if (!server_) GTEST_SKIP() << "no PostgreSQL server for the test: " << eiha::testing::PostgresServer::sharedError();
+    qputenv("XDG_DATA_HOME", directory_.filePath("xdg").toLocal8Bit());
+    databasePath_ = QString::fromStdString(server_->createDatabase());
+  }
+  void TearDown() override {
+    CodeMode::TearDown();
+    page_ = nullptr;
+    if (server_ && !server_->running()) server_->start();
+    if (server_) server_->dropDatabase(databasePath_.toStdString());
+    qunsetenv("XDG_DATA_HOME");
+  }
+  eiha::testing::PostgresServer* server_ = nullptr;
 };
 
 /// Every frame of the video, decoded in order, as RGB.
@@ -295,6 +321,9 @@ TEST_F(CodeMode, TwoWindowsCodingTheSameTrialSeeEachOthersEventsWithinTwoSeconds
   ASSERT_TRUE(other.openTrial(databasePath_, trialId_)) << other.lastError().toStdString();
   other.setCoder("bob");
   page_->setCoder("alice");
+  page_->activateWindow();  // the keys go to alice's window
+  ASSERT_TRUE(QTest::qWaitForWindowActive(page_));
+  page_->setFocus();
   QElapsedTimer clock;
   clock.start();
   codeState(Qt::Key_R, 10, 20);
@@ -452,3 +481,47 @@ TEST_F(CodeMode, ImportErrorsNameTheFileAndLine) {
       << outcome.message.toStdString();
   EXPECT_TRUE(storedEvents().empty());  // nothing of a bad file is imported
 }
+
+TEST_F(CodeModeOnPostgresql, TwoDesksSeeEachOthersEventsAndEditsMadeWhileTheServerIsDownAreKept) {
+  CodePage other;  // a second desk on the same trial
+  other.resize(1400, 900);
+  other.show();
+  ASSERT_TRUE(other.openTrial(databasePath_, trialId_)) << other.lastError().toStdString();
+  other.setCoder("bob");
+  page_->setCoder("alice");
+  page_->activateWindow();  // the keys go to alice's window
+  ASSERT_TRUE(QTest::qWaitForWindowActive(page_));
+  page_->setFocus();
+  QElapsedTimer clock;
+  clock.start();
+  codeState(Qt::Key_R, 10, 20);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        const auto* alice = other.timeline()->track("coder:alice");
+        return alice && alice->items.size() == 1;
+      },
+      2000))
+      << "the other desk did not show alice's new event within 2 s";
+  std::cout << "[ info ] seen by the other desk after " << clock.elapsed() << " ms\n";
+
+  // The server goes away: alice keeps coding, and sees what she codes.
+  ASSERT_EQ(server_->stop(), "");
+  codeState(Qt::Key_D, 50, 70);
+  ASSERT_EQ(page_->coderEvents().size(), 2u);
+  EXPECT_EQ(page_->coderEvents()[1].end_ms, frameTimes_[70]);
+  EXPECT_EQ(page_->session()->pendingEdits(), 1u);
+  // Back: the kept edit is stored within a few resend attempts (one a second), once.
+  ASSERT_EQ(server_->start(), "");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return page_->session()->pendingEdits() == 0; }, 10000));
+  const std::vector<CodedEvent> events = storedEvents();
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].label, labels::kRobotDrumming);
+  EXPECT_EQ(events[1].start_ms, frameTimes_[50]);
+  EXPECT_EQ(events[1].end_ms, frameTimes_[70]);
+  EXPECT_EQ(events[1].coder, "alice");
+  // Editing it afterwards goes to the stored row.
+  page_->selectEvent(page_->coderEvents()[1].id);
+  page_->commentSelected("after the outage");
+  EXPECT_EQ(storedEvents()[1].comment, "after the outage");
+}
+
