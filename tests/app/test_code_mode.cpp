@@ -88,6 +88,32 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
     key(code);
   }
 
+  /// Opens `other` on the trial as bob, codes a robot peek-a-boo turn as alice in
+  /// page_, and waits for it in `other`: ms until `other` showed it, -1 after 2 s.
+  qint64 aliceCodesAndTheOtherWindowSees(CodePage& other) {
+    other.resize(1400, 900);
+    other.show();
+    if (!other.openTrial(databasePath_, trialId_)) {
+      ADD_FAILURE() << other.lastError().toStdString();
+      return -1;
+    }
+    other.setCoder("bob");
+    page_->setCoder("alice");
+    page_->activateWindow();  // the keys go to alice's window
+    if (!QTest::qWaitForWindowActive(page_)) return -1;
+    page_->setFocus();
+    QElapsedTimer clock;
+    clock.start();
+    codeState(Qt::Key_R, 10, 20);
+    const bool seen = QTest::qWaitFor(
+        [&] {
+          const auto* alice = other.timeline()->track("coder:alice");
+          return alice && alice->items.size() == 1;
+        },
+        2000);
+    return seen ? clock.elapsed() : -1;
+  }
+
   static constexpr int kSteps = 400;  // 40 s
   int64_t trialId_ = 0;
   std::vector<int64_t> frameTimes_;
@@ -316,25 +342,8 @@ TEST_F(CodeMode, OtherCodersAreReadOnlyAndHiddenWhenBlind) {
 TEST_F(CodeMode, TwoWindowsCodingTheSameTrialSeeEachOthersEventsWithinTwoSeconds) {
   // A second window on the same trial (as a second process or desk would open it).
   CodePage other;
-  other.resize(1400, 900);
-  other.show();
-  ASSERT_TRUE(other.openTrial(databasePath_, trialId_)) << other.lastError().toStdString();
-  other.setCoder("bob");
-  page_->setCoder("alice");
-  page_->activateWindow();  // the keys go to alice's window
-  ASSERT_TRUE(QTest::qWaitForWindowActive(page_));
-  page_->setFocus();
-  QElapsedTimer clock;
-  clock.start();
-  codeState(Qt::Key_R, 10, 20);
-  ASSERT_TRUE(QTest::qWaitFor(
-      [&] {
-        const auto* alice = other.timeline()->track("coder:alice");
-        return alice && alice->items.size() == 1;
-      },
-      2000))
-      << "the other window did not show alice's new event within 2 s";
-  EXPECT_LE(clock.elapsed(), 2000);
+  const qint64 seen_ms = aliceCodesAndTheOtherWindowSees(other);
+  ASSERT_GE(seen_ms, 0) << "the other window did not show alice's new event within 2 s";
   EXPECT_FALSE(other.timeline()->track("coder:alice")->editable);
   // And back: bob's event appears in alice's window.
   other.setFocus();
@@ -484,25 +493,9 @@ TEST_F(CodeMode, ImportErrorsNameTheFileAndLine) {
 
 TEST_F(CodeModeOnPostgresql, TwoDesksSeeEachOthersEventsAndEditsMadeWhileTheServerIsDownAreKept) {
   CodePage other;  // a second desk on the same trial
-  other.resize(1400, 900);
-  other.show();
-  ASSERT_TRUE(other.openTrial(databasePath_, trialId_)) << other.lastError().toStdString();
-  other.setCoder("bob");
-  page_->setCoder("alice");
-  page_->activateWindow();  // the keys go to alice's window
-  ASSERT_TRUE(QTest::qWaitForWindowActive(page_));
-  page_->setFocus();
-  QElapsedTimer clock;
-  clock.start();
-  codeState(Qt::Key_R, 10, 20);
-  ASSERT_TRUE(QTest::qWaitFor(
-      [&] {
-        const auto* alice = other.timeline()->track("coder:alice");
-        return alice && alice->items.size() == 1;
-      },
-      2000))
-      << "the other desk did not show alice's new event within 2 s";
-  std::cout << "[ info ] seen by the other desk after " << clock.elapsed() << " ms\n";
+  const qint64 seen_ms = aliceCodesAndTheOtherWindowSees(other);
+  ASSERT_GE(seen_ms, 0) << "the other desk did not show alice's new event within 2 s";
+  std::cout << "[ info ] seen by the other desk after " << seen_ms << " ms\n";
 
   // The server goes away: alice keeps coding, and sees what she codes.
   ASSERT_EQ(server_->stop(), "");
