@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
-#include <iostream>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
+#include <iostream>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -517,4 +517,3 @@ TEST_F(CodeModeOnPostgresql, TwoDesksSeeEachOthersEventsAndEditsMadeWhileTheServ
   page_->commentSelected("after the outage");
   EXPECT_EQ(storedEvents()[1].comment, "after the outage");
 }
-
