@@ -2,6 +2,7 @@
 
 #include <QProcess>
 #include <QSqlQuery>
+#include <QSqlRecord>
 #include <QVariant>
 #include <stdexcept>
 
@@ -37,7 +38,7 @@ std::string rowsOf(QSqlDatabase& db, const QString& sql, qlonglong trialId) {
   if (!q.exec()) throw std::runtime_error("query failed: " + sql.toStdString());
   std::string text;
   while (q.next()) {
-    for (int c = 0; q.value(c).isValid(); ++c) {
+    for (int c = 0; c < q.record().count(); ++c) {
       const QVariant v = q.value(c);
       text += (v.isNull() ? std::string("NULL")
                           : v.typeId() == QMetaType::QByteArray ? v.toByteArray().toHex().toStdString()
