@@ -111,6 +111,15 @@ TEST_F(WorkbenchStartAndRecovery, SetupRefusesADatabaseFolderThatDoesNotExist) {
   setup->setDatabasePath(directory_.path());
   EXPECT_EQ(setup->problems(), QStringList{QStringLiteral("database: \"%1\" is not a file").arg(directory_.path())});
 
+  // A lab's PostgreSQL database is a URL, checked by its form (the server answers when the trial starts).
+  setup->setDatabasePath(QStringLiteral("postgresql://anna@db.lab.example:5433/turn_taking"));
+  EXPECT_TRUE(setup->problems().isEmpty()) << setup->problems().join('\n').toStdString();
+  setup->setDatabasePath(QStringLiteral("postgresql://anna:secret@db.lab.example/turn_taking"));
+  ASSERT_EQ(setup->problems().size(), 1);
+  EXPECT_TRUE(setup->problems()[0].startsWith(
+      QStringLiteral("database: invalid database URL 'postgresql://anna:secret@db.lab.example/turn_taking'")))
+      << setup->problems()[0].toStdString();
+
   setup->setDatabasePath(databasePath_);
   EXPECT_TRUE(setup->isValid()) << setup->problems().join('\n').toStdString();
   EXPECT_TRUE(window.runPage()->controls()->startAction()->isEnabled());
