@@ -20,6 +20,7 @@
 #include "sessions/frame_dao.h"
 #include "sessions/media_dao.h"
 #include "sessions/recorder.h"
+#include "sessions/recorder_lock.h"
 #include "sessions/sensor_dao.h"
 #include "sessions/trial_dao.h"
 #include "tests/sessions/support_store.h"
@@ -458,6 +459,44 @@ TEST_P(RecorderTest, CameraFramesAreAcceptedAgainOnceWritten) {
   ASSERT_EQ(dropped.size(), 2u);
   EXPECT_EQ(dropped[0].detailJson, R"({"frames":5,"from_ms":1000,"to_ms":1400})");
   EXPECT_EQ(dropped[1].detailJson, R"({"frames":5,"from_ms":11000,"to_ms":11400})");
+}
+
+TEST_P(RecorderTest, OpeningMarksInterruptedOnlyTrialsWhoseRecorderIsGone) {
+  // Two running trials as recorders leave them: one whose recorder still holds its
+  // liveness lock (a lock file on SQLite, an advisory lock of its connection on
+  // PostgreSQL), one whose recorder died (nobody holds its token), with frames to 2.5 s.
+  const std::string db = store();
+  Database recorderSide;
+  ASSERT_TRUE(recorderSide.open(db, storeOptions()).ok());
+  TrialDao trials(recorderSide.connection());
+  const int64_t live = trials.insert(start_, "token-live");
+  const int64_t dead = trials.insert(start_, "token-dead");
+  FrameDao frames(recorderSide.connection());
+  for (int64_t step = 0; step <= 25; ++step) {
+    const eiha::core::AgentSnapshot snapshot = syntheticSnapshot(layout_, step);
+    FrameRow row;
+    row.step = step;
+    row.t_ms = step * 100;
+    row.raw.assign(snapshot.raw.begin(), snapshot.raw.end());
+    row.quantised = snapshot.quantised;
+    row.action = "home";
+    frames.insert(dead, row);
+  }
+  const auto lock = recorderSide.lockRecording("token-live");
+
+  Database other;  // another process or desk opening the study
+  const OpenResult opened = other.open(db, storeOptions());
+  ASSERT_TRUE(opened.ok()) << opened.message;
+  EXPECT_EQ(opened.recoveredTrials, 1);
+  EXPECT_EQ(TrialDao(other.connection()).get(live).status, "running");
+  const TrialRow recovered = TrialDao(other.connection()).get(dead);
+  EXPECT_EQ(recovered.status, "interrupted");
+  ASSERT_TRUE(recovered.endedAt);
+  EXPECT_EQ(QDateTime::fromString(QString::fromStdString(recovered.startedAt), Qt::ISODateWithMs)
+                .msecsTo(QDateTime::fromString(QString::fromStdString(*recovered.endedAt), Qt::ISODateWithMs)),
+            2500);
+  EXPECT_TRUE(other.recordingIsLive("token-live"));
+  EXPECT_FALSE(other.recordingIsLive("token-dead"));
 }
 
 EIHA_ON_EVERY_BACKEND(RecorderTest);
