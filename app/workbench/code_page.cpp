@@ -165,6 +165,9 @@ CodePage::CodePage(QWidget* parent) : QWidget(parent) {
   connect(coder_, &QComboBox::currentTextChanged, this, [this](const QString& name) {
     WorkbenchSettings::setValue(WorkbenchSettings::Coder, name.trimmed());
     cancelOpenEvent();
+    // The undo history is the coder's: another coder may not undo it (the store refuses
+    // changes to someone else's events).
+    undo_->clear();
     if (session_) session_->setCoder(name.trimmed().toStdString());
     refreshTracks();
     timeline_->setSelectedTrack(coderTrackKey());

@@ -360,6 +360,25 @@ TEST_F(CodeMode, TwoWindowsCodingTheSameTrialSeeEachOthersEventsWithinTwoSeconds
       2000));
 }
 
+TEST_F(CodeMode, ACoderCannotUndoAnotherCodersEventsAway) {
+  page_->setCoder("alice");
+  codeState(Qt::Key_R, 10, 20);
+  ASSERT_TRUE(page_->undoStack()->canUndo());
+  page_->setCoder("bob");  // the history was alice's
+  EXPECT_FALSE(page_->undoStack()->canUndo());
+  // Nor can bob's window change alice's event through the store.
+  CodedEvent alices = storedEvents().at(0);
+  alices.end_ms += 100;
+  std::string refusal;
+  try {
+    page_->session()->update(alices.id, alices);
+  } catch (const std::exception& error) {
+    refusal = error.what();
+  }
+  EXPECT_NE(refusal.find("belongs to coder 'alice'; 'bob' cannot change or delete it"), std::string::npos) << refusal;
+  EXPECT_EQ(storedEvents().at(0).end_ms, frameTimes_[20]);
+}
+
 TEST_F(CodeMode, ProposalsAcceptedAndRejectedWithOneKey) {
   page_->setCoder("alice");
   const auto& proposals = page_->trial()->proposals;
