@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
+#include <iostream>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -25,6 +27,7 @@
 #include "sessions/media_dao.h"
 #include "tests/app/support_code_trial.h"
 #include "tests/app/support_workbench_fixture.h"
+#include "tests/support/postgres_server.h"
 #include "widgets/coding_timeline.h"
 #include "widgets/video_player_view.h"
 
@@ -38,6 +41,8 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
  protected:
   void SetUp() override {
     WorkbenchTest::SetUp();
+    chooseDatabase();
+    if (IsSkipped() || HasFatalFailure()) return;
     trialId_ = eiha::app::testing::recordCodeTrial(databasePath_, kSteps);
     frameTimes_ = mediaFrameTimes("robot_camera");
     ASSERT_GT(frameTimes_.size(), 200u);
@@ -50,6 +55,8 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
     page_->setFocus();
   }
   void TearDown() override { delete page_; }
+  /// Where the trial is recorded: databasePath_ (the temporary folder's study.sqlite).
+  virtual void chooseDatabase() {}
 
   std::vector<int64_t> mediaFrameTimes(const std::string& kind) {
     eiha::sessions::Database database;
@@ -81,10 +88,56 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
     key(code);
   }
 
+  /// Opens `other` on the trial as bob, codes a robot peek-a-boo turn as alice in
+  /// page_, and waits for it in `other`: ms until `other` showed it, -1 after 2 s.
+  qint64 aliceCodesAndTheOtherWindowSees(CodePage& other) {
+    other.resize(1400, 900);
+    other.show();
+    if (!other.openTrial(databasePath_, trialId_)) {
+      ADD_FAILURE() << other.lastError().toStdString();
+      return -1;
+    }
+    other.setCoder("bob");
+    page_->setCoder("alice");
+    page_->activateWindow();  // the keys go to alice's window
+    if (!QTest::qWaitForWindowActive(page_)) return -1;
+    page_->setFocus();
+    QElapsedTimer clock;
+    clock.start();
+    codeState(Qt::Key_R, 10, 20);
+    const bool seen = QTest::qWaitFor(
+        [&] {
+          const auto* alice = other.timeline()->track("coder:alice");
+          return alice && alice->items.size() == 1;
+        },
+        2000);
+    return seen ? clock.elapsed() : -1;
+  }
+
   static constexpr int kSteps = 400;  // 40 s
   int64_t trialId_ = 0;
   std::vector<int64_t> frameTimes_;
   CodePage* page_ = nullptr;
+};
+
+/// The Code mode on a database of the test's own PostgreSQL server (recorded
+/// media kept in the temporary folder).
+class CodeModeOnPostgresql : public CodeMode {
+ protected:
+  void chooseDatabase() override {
+    server_ = eiha::testing::PostgresServer::shared();
+    if (!server_) GTEST_SKIP() << "no PostgreSQL server for the test: " << eiha::testing::PostgresServer::sharedError();
+    qputenv("XDG_DATA_HOME", directory_.filePath("xdg").toLocal8Bit());
+    databasePath_ = QString::fromStdString(server_->createDatabase());
+  }
+  void TearDown() override {
+    CodeMode::TearDown();
+    page_ = nullptr;
+    if (server_ && !server_->running()) server_->start();
+    if (server_) server_->dropDatabase(databasePath_.toStdString());
+    qunsetenv("XDG_DATA_HOME");
+  }
+  eiha::testing::PostgresServer* server_ = nullptr;
 };
 
 /// Every frame of the video, decoded in order, as RGB.
@@ -286,6 +339,46 @@ TEST_F(CodeMode, OtherCodersAreReadOnlyAndHiddenWhenBlind) {
   EXPECT_NE(page_->timeline()->track("coder:bob"), nullptr);
 }
 
+TEST_F(CodeMode, TwoWindowsCodingTheSameTrialSeeEachOthersEventsWithinTwoSeconds) {
+  // A second window on the same trial (as a second process or desk would open it).
+  CodePage other;
+  const qint64 seen_ms = aliceCodesAndTheOtherWindowSees(other);
+  ASSERT_GE(seen_ms, 0) << "the other window did not show alice's new event within 2 s";
+  EXPECT_FALSE(other.timeline()->track("coder:alice")->editable);
+  // And back: bob's event appears in alice's window.
+  other.setFocus();
+  other.setPlayhead(frameTimes_[40]);
+  other.pressCode(QString::fromUtf8(labels::kRobotDrumming.data(), int(labels::kRobotDrumming.size())));
+  other.setPlayhead(frameTimes_[50]);
+  other.pressCode(QString::fromUtf8(labels::kRobotDrumming.data(), int(labels::kRobotDrumming.size())));
+  ASSERT_EQ(other.coderEvents().size(), 1u);
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] {
+        const auto* bob = page_->timeline()->track("coder:bob");
+        return bob && bob->items.size() == 1;
+      },
+      2000));
+}
+
+TEST_F(CodeMode, ACoderCannotUndoAnotherCodersEventsAway) {
+  page_->setCoder("alice");
+  codeState(Qt::Key_R, 10, 20);
+  ASSERT_TRUE(page_->undoStack()->canUndo());
+  page_->setCoder("bob");  // the history was alice's
+  EXPECT_FALSE(page_->undoStack()->canUndo());
+  // Nor can bob's window change alice's event through the store.
+  CodedEvent alices = storedEvents().at(0);
+  alices.end_ms += 100;
+  std::string refusal;
+  try {
+    page_->session()->update(alices.id, alices);
+  } catch (const std::exception& error) {
+    refusal = error.what();
+  }
+  EXPECT_NE(refusal.find("belongs to coder 'alice'; 'bob' cannot change or delete it"), std::string::npos) << refusal;
+  EXPECT_EQ(storedEvents().at(0).end_ms, frameTimes_[20]);
+}
+
 TEST_F(CodeMode, ProposalsAcceptedAndRejectedWithOneKey) {
   page_->setCoder("alice");
   const auto& proposals = page_->trial()->proposals;
@@ -415,4 +508,31 @@ TEST_F(CodeMode, ImportErrorsNameTheFileAndLine) {
   EXPECT_TRUE(outcome.message.contains("bad.csv") && outcome.message.contains("line 3"))
       << outcome.message.toStdString();
   EXPECT_TRUE(storedEvents().empty());  // nothing of a bad file is imported
+}
+
+TEST_F(CodeModeOnPostgresql, TwoDesksSeeEachOthersEventsAndEditsMadeWhileTheServerIsDownAreKept) {
+  CodePage other;  // a second desk on the same trial
+  const qint64 seen_ms = aliceCodesAndTheOtherWindowSees(other);
+  ASSERT_GE(seen_ms, 0) << "the other desk did not show alice's new event within 2 s";
+  std::cout << "[ info ] seen by the other desk after " << seen_ms << " ms\n";
+
+  // The server goes away: alice keeps coding, and sees what she codes.
+  ASSERT_EQ(server_->stop(), "");
+  codeState(Qt::Key_D, 50, 70);
+  ASSERT_EQ(page_->coderEvents().size(), 2u);
+  EXPECT_EQ(page_->coderEvents()[1].end_ms, frameTimes_[70]);
+  EXPECT_EQ(page_->session()->pendingEdits(), 1u);
+  // Back: the kept edit is stored within a few resend attempts (one a second), once.
+  ASSERT_EQ(server_->start(), "");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return page_->session()->pendingEdits() == 0; }, 10000));
+  const std::vector<CodedEvent> events = storedEvents();
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].label, labels::kRobotDrumming);
+  EXPECT_EQ(events[1].start_ms, frameTimes_[50]);
+  EXPECT_EQ(events[1].end_ms, frameTimes_[70]);
+  EXPECT_EQ(events[1].coder, "alice");
+  // Editing it afterwards goes to the stored row.
+  page_->selectEvent(page_->coderEvents()[1].id);
+  page_->commentSelected("after the outage");
+  EXPECT_EQ(storedEvents()[1].comment, "after the outage");
 }
