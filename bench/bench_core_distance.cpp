@@ -10,14 +10,16 @@
 
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <ctime>
 #include <random>
 
 #include "core/distance_kernel.h"
 #include "core/information_distance.h"
-#include "tests/support/reference_distance.h"
 #include "core/neighbour_search.h"
+#include "tests/support/reference_distance.h"
 
 using namespace eiha::core;
 
@@ -116,28 +118,42 @@ void BM_DistanceKernel(benchmark::State& state) {
 }
 BENCHMARK(BM_DistanceKernel)
     ->Arg(static_cast<int>(kernel::Path::Portable))
+    ->Arg(static_cast<int>(kernel::Path::Popcnt))
     ->Arg(static_cast<int>(kernel::Path::Avx2))
     ->Arg(static_cast<int>(kernel::Path::Avx512));
 
-/// N stored experiences (packed; their unpacked windows dropped after insertion, as the
-/// search no longer needs them) and 64 queries. Beyond 4 096 the windows repeat (setting
-/// up a million distinct ones takes minutes); the scan's work does not depend on that.
+/// Heap bytes in use (glibc: allocated chunks plus mmapped blocks), so that memory freed by
+/// an earlier benchmark and reused does not hide the growth.
+double heapBytesInUse() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
+}
+
+/// N stored experiences (inserted into the search, which packs their windows: the packed
+/// record is then an experience's only window) and 64 queries. Beyond 4 096 the windows
+/// repeat (setting up a million distinct ones takes minutes); the scan's work does not
+/// depend on that. `heapPerExperience`: the growth of the heap in use while the N
+/// experiences were made and inserted, per experience (everything: the Experience objects,
+/// their packed windows, the search's index).
 struct StoredSpace {
   std::vector<std::unique_ptr<Experience>> stored;
   std::vector<std::unique_ptr<Experience>> queries;
   LinearScanSearch search;
+  double heapPerExperience = 0.0;
   StoredSpace(size_t n, int threads) : search(LinearScanOptions{threads, true, kernel::selectedPath()}) {
     std::mt19937 rng(7);
     std::vector<ExperienceWindow> distinct;
     for (size_t i = 0; i < 4096; ++i) distinct.push_back(toWindow(realisticSeries(rng)));
+    stored.reserve(n);
+    const double before = heapBytesInUse();
     for (size_t i = 0; i < n; ++i) {
       auto e = std::make_unique<Experience>();
       e->id = static_cast<ExperienceId>(i + 1);
       e->window = distinct[i % distinct.size()];  // 4 096 distinct windows, repeated beyond
       search.insert(e.get());
-      e->window = ExperienceWindow();
       stored.push_back(std::move(e));
     }
+    heapPerExperience = (heapBytesInUse() - before) / static_cast<double>(n);
     for (size_t i = 0; i < 64; ++i) {
       auto e = std::make_unique<Experience>();
       e->id = static_cast<ExperienceId>(n + i + 1);
@@ -169,7 +185,9 @@ void BM_NeighbourQuery(benchmark::State& state) {
     ms.push_back((processCpu_ms() - t0) / (n >= 2 * LinearScanOptions::kMinPerThread ? threads : 1));
   }
   std::sort(ms.begin(), ms.end());
-  auto at = [&](double f) { return ms[std::min(ms.size() - 1, static_cast<size_t>(f * static_cast<double>(ms.size())))]; };
+  auto at = [&](double f) {
+    return ms[std::min(ms.size() - 1, static_cast<size_t>(f * static_cast<double>(ms.size())))];
+  };
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
   state.counters["stored"] = static_cast<double>(n);
   state.counters["p50_ms"] = at(0.50);
@@ -180,6 +198,7 @@ void BM_NeighbourQuery(benchmark::State& state) {
   state.counters["blocks_skipped"] =
       statistics.blocks ? static_cast<double>(statistics.blocksSkipped) / static_cast<double>(statistics.blocks) : 0.0;
   state.counters["bytes_per_exp"] = space.search.packedBytesPerExperience();
+  state.counters["heap_per_exp"] = space.heapPerExperience;
 }
 BENCHMARK(BM_NeighbourQuery)
     ->Args({100, 1})
@@ -206,7 +225,7 @@ void BM_NeighbourQueryUnpacked(benchmark::State& state) {
   for (auto _ : state) {
     std::vector<SearchHit> hits;
     for (size_t i = 0; i < n; ++i) {
-      const double d = InformationDistance::distance(query.window, experiences[i]->window);
+      const double d = InformationDistance::distance(*query.window.held(), *experiences[i]->window.held());
       if (d < 3.0) hits.push_back({experiences[i].get(), d});
     }
     benchmark::DoNotOptimize(hits);

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <iterator>
 #include <memory>
 #include <random>
 #include <string>
@@ -61,10 +62,31 @@ struct FrameRecorder : TrialObserver {
 void printDistribution(const char* what, std::vector<double> ms) {
   if (ms.empty()) return;
   std::sort(ms.begin(), ms.end());
-  auto at = [&](double f) { return ms[std::min(ms.size() - 1, static_cast<size_t>(f * static_cast<double>(ms.size())))]; };
+  auto at = [&](double f) {
+    return ms[std::min(ms.size() - 1, static_cast<size_t>(f * static_cast<double>(ms.size())))];
+  };
   const size_t over = static_cast<size_t>(std::count_if(ms.begin(), ms.end(), [](double v) { return v >= 100.0; }));
   std::printf("  %-34s n %7zu  p50 %8.3f  p99 %8.3f  p99.9 %8.3f  max %8.3f ms  (>= 100 ms: %zu)\n", what, ms.size(),
               at(0.5), at(0.99), at(0.999), ms.back(), over);
+}
+
+/// How many steps fall in each band of cost (a coarse histogram of `ms`).
+void printHistogram(const std::vector<double>& ms) {
+  const double edges[] = {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0};
+  constexpr size_t kBands = sizeof edges / sizeof edges[0] + 1;
+  size_t counts[kBands] = {};
+  for (double v : ms)
+    counts[static_cast<size_t>(std::upper_bound(std::begin(edges), std::end(edges), v) - std::begin(edges))]++;
+  std::printf("  histogram:");
+  for (size_t b = 0; b < kBands; ++b) {
+    if (b == 0)
+      std::printf(" < %.1f ms: %zu", edges[0], counts[b]);
+    else if (b + 1 == kBands)
+      std::printf(", >= %.0f ms: %zu", edges[b - 1], counts[b]);
+    else
+      std::printf(", %.1f-%.1f: %zu", edges[b - 1], edges[b], counts[b]);
+  }
+  std::printf("\n");
 }
 
 /// Per stretch of `stretchSteps` steps: the distribution of that stretch.
@@ -78,6 +100,7 @@ void printByStretch(const char* title, const std::vector<double>& ms, size_t str
                                                  ms.begin() + static_cast<std::ptrdiff_t>(end)));
   }
   printDistribution("whole trial", ms);
+  printHistogram(ms);
 }
 
 }  // namespace
@@ -134,7 +157,8 @@ int main(int argc, char** argv) {
   }
 
   // Replay: the experience-space step alone, on the frames the trial fed it.
-  ExperienceSpace replay(config.parameters.experience, recorder.frames.empty() ? 0 : recorder.frames[0].quantised.size());
+  ExperienceSpace replay(config.parameters.experience,
+                         recorder.frames.empty() ? 0 : recorder.frames[0].quantised.size());
   std::vector<double> spaceMs;
   for (size_t step = 0; step < recorder.frames.size(); ++step) {
     const auto& f = recorder.frames[step];

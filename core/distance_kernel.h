@@ -13,25 +13,32 @@ namespace eiha::core::kernel {
 /// same doubles, bit for bit, as InformationDistance::distance (the same operations in
 /// the same order for every candidate); they differ in how they get there.
 enum class Path {
-  Portable,  ///< one candidate at a time, popcount by bit arithmetic (any x86-64)
-  Avx2,      ///< one candidate at a time with POPCNT, four reduced per 256-bit register
+  Portable,  ///< scalar, the block's eight candidates interleaved; popcount by table (baseline x86-64)
+  Avx2,      ///< the same scalar code compiled for AVX2 and POPCNT (sums four lanes per register)
   Avx512,    ///< eight candidates per 512-bit register throughout, VPOPCNTQ for the joint counts
+  Popcnt,    ///< the portable code compiled with the POPCNT instruction (x86-64-v2, any CPU since 2008)
 };
 
-/// Human-readable name: "portable", "avx2", "avx512-vpopcntdq".
+/// Human-readable name: "portable", "avx2", "avx512-vpopcntdq", "popcnt".
 const char* pathName(Path path);
 /// Empty when this CPU can run `path`, else why not (e.g. "CPU lacks avx512vpopcntdq").
 std::string unsupportedReason(Path path);
-/// The paths this CPU can run, portable first.
+/// The paths this CPU can run, portable first, then by speed.
 std::vector<Path> availablePaths();
 /// The fastest available path, chosen once at start-up.
 Path selectedPath();
 
-/// Windows with at most this many samples are bit-sliced: three h-bit masks fit in 64 bits.
+/// Windows with at most this many samples are bit-sliced: two h-bit planes fit in 42 bits.
 constexpr size_t kMaxPackedHorizon = 21;
-/// Bins per variable held in the 64-bit word; a variable with more bins in a window
-/// keeps its masks in the window's overflow list instead.
+/// Bins per variable held in the 64-bit word (a 2-bit label per sample); a variable with
+/// more bins in a window, or a bin value from kPresenceBins up, is kept in the window's
+/// overflow list instead.
 constexpr size_t kSlots = 4;
+/// Bit offset of the high label plane in the word.
+constexpr unsigned kHighPlaneShift = 21;
+/// Bit offset of the set of bins present, and the bins it can name (0..15, the quantizer's most).
+constexpr unsigned kPresenceShift = 42;
+constexpr unsigned kPresenceBins = 16;
 /// Windows per block (the AVX-512 lanes).
 constexpr size_t kLanes = 8;
 
@@ -41,12 +48,18 @@ double quantisationScale(size_t horizon);
 
 /// Packed bit-plane storage of windows of one shape, structure of arrays in blocks of
 /// kLanes windows. Per window and variable:
-///   - one 64-bit word: the position masks (h bits each, bit j = sample j holds the bin)
-///     of the first present bins in bin order, at bits 0, h and 2h, unused ones zero; the
-///     mask of the last present bin is implied (the samples no stored mask covers). Bit 63
-///     set = more than kSlots bins: the masks are in the window's overflow list;
+///   - one 64-bit word. Each sample j has a 2-bit label, the rank of its bin among the bins
+///     present in the variable (0 = the lowest bin present); bit j of the low plane (bits
+///     0..20) is the label's bit 0, bit j of the high plane (bits 21..41) its bit 1. Bits
+///     42..57 are the set of bins present (bit b = bin b), from which the labels give the
+///     bins back. So the position mask of the label-t bin is s0 = ~(L | H), s1 = L & ~H,
+///     s2 = H & ~L, s3 = L & H (within the h bits), and all-zero planes mean a constant
+///     variable. Bit 63 set = more than kSlots bins or a bin >= kPresenceBins: the variable
+///     is in the window's overflow list;
 ///   - one byte: the quantised marginal term (see quantisationScale), for the lower bound.
-/// That is 9 bytes per variable (963 bytes at 107 variables) plus the rare overflow lists.
+/// Per window also a 4-byte offset into the overflow lists. That is 9 bytes per variable
+/// plus 4 (967 bytes at 107 variables), plus the rare overflow lists, and it is the whole
+/// window: window() gives back the unpacked form, bins included.
 /// A word for block b, variable k, lane l is at words()[(b * variables + k) * kLanes + l].
 class WindowBlocks {
  public:
@@ -58,10 +71,19 @@ class WindowBlocks {
   size_t horizon() const { return horizon_; }
   /// Appends `window` (same shape, horizon <= kMaxPackedHorizon) as window size().
   void append(const ExperienceWindow& window);
+  /// Appends window `index` of `other` (same shape), copied packed.
+  void appendFrom(const WindowBlocks& other, size_t index);
   /// Moves the last window to `index` and drops the last place.
   void moveLastTo(size_t index);
-  /// Bytes held per stored window (words, quantised marginals, overflow lists).
+  /// Bytes held per stored window (words, quantised marginals, overflow offsets and lists).
   double bytesPerWindow() const;
+  /// Window `index` unpacked: equal to the appended window (bins, marginals, masks).
+  ExperienceWindow window(size_t index) const;
+  /// The bin of sample `j` of variable `k` of window `index`.
+  uint8_t bin(size_t index, size_t k, size_t j) const;
+  /// The present bins of variable `k` of window `index` in bin order: their position
+  /// masks and bin values (up to kMaxPackedHorizon of each); returns how many.
+  size_t masksOf(size_t index, size_t k, uint64_t* masks, uint8_t* bins) const;
 
   /// Plain view handed to the instruction-set specific code.
   struct View {
@@ -71,21 +93,25 @@ class WindowBlocks {
     const uint8_t* quantised = nullptr;
     /// Per window: offset into overflowData, or UINT32_MAX when it has no overflow.
     const uint32_t* overflowStart = nullptr;
-    /// Per overflowing window: for each variable in order, 1 count word then the masks.
+    /// Per overflowing window: for each overflowing variable in order, 1 count word then
+    /// per bin (bin order) its position mask | bin << 24. The word before the start is
+    /// the list's length.
     const uint32_t* overflowData = nullptr;
   };
   View view() const;
 
  private:
+  void appendOverflow(const std::vector<uint32_t>& list);
+  void compactOverflow();
+
   size_t variables_;
   size_t horizon_;
   size_t count_ = 0;
   std::vector<uint64_t> words_;
   std::vector<uint8_t> quantised_;
-  std::vector<std::vector<uint32_t>> overflow_;  // per window, empty when none
-  mutable std::vector<uint32_t> overflowStart_;
-  mutable std::vector<uint32_t> overflowData_;
-  mutable bool overflowDirty_ = false;
+  std::vector<uint32_t> overflowStart_;  // per lane of every block
+  std::vector<uint32_t> overflowData_;
+  size_t overflowLive_ = 0;  // words of overflowData_ that live windows refer to
 };
 
 /// The query side of a search, expanded once: per variable the position mask of every
@@ -95,6 +121,11 @@ class ExpandedQuery {
  public:
   /// `window` must have horizon <= kMaxPackedHorizon.
   explicit ExpandedQuery(const ExperienceWindow& window);
+  /// Window `index` of `stored`, read packed (the same query as from its unpacked window).
+  ExpandedQuery(const WindowBlocks& stored, size_t index);
+  ExpandedQuery(ExpandedQuery&&) noexcept = default;
+  ExpandedQuery(const ExpandedQuery&) = delete;  // the view points into the object's own arrays
+  ExpandedQuery& operator=(const ExpandedQuery&) = delete;
 
   size_t variables() const { return variables_; }
   size_t horizon() const { return horizon_; }
@@ -102,29 +133,35 @@ class ExpandedQuery {
   struct View {
     uint32_t variables = 0;
     uint32_t horizon = 0;
-    uint64_t fullMask = 0;        ///< the h low bits set
-    bool wide = false;            ///< some variable has na * kSlots > 2h bins (pair counting possible)
+    uint64_t fullMask = 0;  ///< the h low bits set
+    bool wide = false;      ///< some variable has na * kSlots > 2h bins (pair counting possible)
     double horizonAsDouble = 0.0;
     double variablesAsDouble = 0.0;
-    double logHorizon = 0.0;      ///< log2(h)
-    const double* clogc = nullptr;  ///< c log2 c, c = 0..h
-    const double* delta = nullptr;  ///< (c+1) log2(c+1) - c log2 c
+    double logHorizon = 0.0;              ///< log2(h)
+    const double* clogc = nullptr;        ///< c log2 c, c = 0..h
+    const double* delta = nullptr;        ///< (c+1) log2(c+1) - c log2 c
     const uint8_t* binCount = nullptr;    ///< bins present per variable (na)
     const uint32_t* maskStart = nullptr;  ///< variables + 1 offsets into masks
     const uint64_t* masks = nullptr;
-    const double* marginal = nullptr;     ///< S_X per variable
-    const uint8_t* sampleBin = nullptr;   ///< [k * kMaxPackedHorizon + j]: index of the mask holding sample j
-    const uint8_t* quantised = nullptr;   ///< quantised S_X per variable
+    const uint8_t* maskCount = nullptr;  ///< popcount of each mask (indexed as masks)
+    const double* marginal = nullptr;    ///< S_X per variable
+    const uint8_t* sampleBin = nullptr;  ///< [k * kMaxPackedHorizon + j]: index of the mask holding sample j
+    const uint8_t* quantised = nullptr;  ///< quantised S_X per variable
   };
   const View& view() const { return view_; }
 
  private:
+  /// `masksOf(k, masks)` writes variable k's masks in bin order and returns their number.
+  template <class MasksOf>
+  void expand(MasksOf masksOf);
+
   size_t variables_ = 0;
   size_t horizon_ = 0;
   std::vector<double> delta_;
   std::vector<uint8_t> binCount_;
   std::vector<uint32_t> maskStart_;
   std::vector<uint64_t> masks_;
+  std::vector<uint8_t> maskCount_;
   std::vector<double> marginal_;
   std::vector<uint8_t> sampleBin_;
   std::vector<uint8_t> quantised_;

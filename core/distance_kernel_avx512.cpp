@@ -3,11 +3,14 @@
 // CPU reports all of them.
 //
 // Eight stored windows per 512-bit register throughout: per variable the 64-bit words of
-// the block's eight lanes are unpacked into four mask slots, their popcounts (VPOPCNTQ)
-// index a c log2 c table held in registers, and every sum is taken lane by lane in the
-// order of the scalar kernel (zero slots add +0.0, which changes no partial sum), so each
-// lane's double is the scalar kernel's bit for bit. Lanes with overflow lists, and queries
-// for which the pair-counting branch could apply, go through the scalar kernel.
+// the block's eight lanes are unpacked from their label planes into four mask slots, their
+// popcounts (VPOPCNTQ) index a c log2 c table held in registers, and every sum is taken lane
+// by lane in the order of the scalar kernel (zero slots add +0.0, which changes no partial
+// sum), so each lane's double is the scalar kernel's bit for bit. A query bin holding at
+// most one sample makes a row of counts <= 1, whose c log2 c are all 0: the row is skipped;
+// a query bin of fewer than 16 samples makes counts below 16, looked up in one permute.
+// Lanes with overflow lists, and queries for which the pair-counting branch could apply,
+// go through the scalar kernel.
 
 #include <immintrin.h>
 
@@ -34,9 +37,10 @@ struct CountLogTable {
   /// The table entries at the (0..23) counts of each lane.
   __m512d operator()(__m512i counts) const {
     const __m512d below16 = _mm512_permutex2var_pd(low, counts, mid);
-    const __m512d from16 = _mm512_permutexvar_pd(counts, high);
-    return _mm512_mask_blend_pd(_mm512_cmpge_epu64_mask(counts, _mm512_set1_epi64(16)), below16, from16);
+    return _mm512_mask_permutexvar_pd(below16, _mm512_cmpge_epu64_mask(counts, _mm512_set1_epi64(16)), counts, high);
   }
+  /// The same for counts known to be below 16.
+  __m512d below16(__m512i counts) const { return _mm512_permutex2var_pd(low, counts, mid); }
 };
 
 }  // namespace
@@ -60,13 +64,15 @@ void blockDistancesAvx512(const QueryView& q, const StoreView& s, size_t block, 
   __m512d sum = zero;
   for (uint32_t k = 0; k < q.variables; ++k) {
     const __m512i w = _mm512_loadu_si512(words + k * kLanes);
-    const __m512i s0 = _mm512_and_si512(w, full);
-    const __m512i s1 = _mm512_and_si512(_mm512_srli_epi64(w, q.horizon), full);
-    const __m512i s2 = _mm512_and_si512(_mm512_srli_epi64(w, 2 * q.horizon), full);
-    const __m512i stored = _mm512_or_si512(_mm512_or_si512(s0, s1), s2);
-    const __m512i s3 = _mm512_andnot_si512(stored, full);
-    const __mmask8 constant = _mm512_cmpeq_epi64_mask(stored, _mm512_setzero_si512());
-    // S_Y in bin order: slots 0, 1, 2, then the implied last bin.
+    const __m512i lowPlane = _mm512_and_si512(w, full);
+    const __m512i highPlane = _mm512_and_si512(_mm512_srli_epi64(w, kHighPlaneShift), full);
+    const __m512i either = _mm512_or_si512(lowPlane, highPlane);
+    const __m512i s0 = _mm512_andnot_si512(either, full);
+    const __m512i s1 = _mm512_andnot_si512(highPlane, lowPlane);
+    const __m512i s2 = _mm512_andnot_si512(lowPlane, highPlane);
+    const __m512i s3 = _mm512_and_si512(lowPlane, highPlane);
+    const __mmask8 constant = _mm512_cmpeq_epi64_mask(either, _mm512_setzero_si512());
+    // S_Y in bin (= label) order.
     __m512d sy = lookup(_mm512_popcnt_epi64(s0));
     sy = _mm512_add_pd(sy, lookup(_mm512_popcnt_epi64(s1)));
     sy = _mm512_add_pd(sy, lookup(_mm512_popcnt_epi64(s2)));
@@ -80,12 +86,25 @@ void blockDistancesAvx512(const QueryView& q, const StoreView& s, size_t block, 
     } else {
       __m512d sxy = zero;
       const uint64_t* qa = q.masks + q.maskStart[k];
+      const uint8_t* qc = q.maskCount + q.maskStart[k];
       for (unsigned i = 0; i < na; ++i) {
+        if (qc[i] <= 1) continue;  // every cell of the row counts 0 or 1: adds +0.0
         const __m512i m = _mm512_set1_epi64(static_cast<long long>(qa[i]));
-        sxy = _mm512_add_pd(sxy, lookup(_mm512_popcnt_epi64(_mm512_and_si512(m, s0))));
-        sxy = _mm512_add_pd(sxy, lookup(_mm512_popcnt_epi64(_mm512_and_si512(m, s1))));
-        sxy = _mm512_add_pd(sxy, lookup(_mm512_popcnt_epi64(_mm512_and_si512(m, s2))));
-        sxy = _mm512_add_pd(sxy, lookup(_mm512_popcnt_epi64(_mm512_and_si512(m, s3))));
+        const __m512i c0 = _mm512_popcnt_epi64(_mm512_and_si512(m, s0));
+        const __m512i c1 = _mm512_popcnt_epi64(_mm512_and_si512(m, s1));
+        const __m512i c2 = _mm512_popcnt_epi64(_mm512_and_si512(m, s2));
+        const __m512i c3 = _mm512_popcnt_epi64(_mm512_and_si512(m, s3));
+        if (qc[i] < 16) {
+          sxy = _mm512_add_pd(sxy, lookup.below16(c0));
+          sxy = _mm512_add_pd(sxy, lookup.below16(c1));
+          sxy = _mm512_add_pd(sxy, lookup.below16(c2));
+          sxy = _mm512_add_pd(sxy, lookup.below16(c3));
+        } else {
+          sxy = _mm512_add_pd(sxy, lookup(c0));
+          sxy = _mm512_add_pd(sxy, lookup(c1));
+          sxy = _mm512_add_pd(sxy, lookup(c2));
+          sxy = _mm512_add_pd(sxy, lookup(c3));
+        }
       }
       const __m512d sa = _mm512_set1_pd(q.marginal[k]);
       const __m512d numerator = _mm512_sub_pd(_mm512_add_pd(sa, sy), _mm512_mul_pd(two, sxy));

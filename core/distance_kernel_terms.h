@@ -19,6 +19,7 @@ using StoreView = WindowBlocks::View;
 void blockDistancesPortable(const QueryView& q, const StoreView& s, size_t block, double* out, double* scratch);
 void blockDistancesAvx2(const QueryView& q, const StoreView& s, size_t block, double* out, double* scratch);
 void blockDistancesAvx512(const QueryView& q, const StoreView& s, size_t block, double* out, double* scratch);
+void blockDistancesPopcnt(const QueryView& q, const StoreView& s, size_t block, double* out, double* scratch);
 
 constexpr uint32_t kNoOverflow = 0xFFFFFFFFu;
 constexpr uint64_t kOverflowBit = uint64_t{1} << 63;
@@ -64,15 +65,16 @@ inline void windowTerms(const QueryView& q, const StoreView& s, size_t block, si
     unsigned count, nb;
     if (w & kOverflowBit) {
       nb = count = overflow[0];
-      for (unsigned t = 0; t < count; ++t) slots[t] = overflow[1 + t];
+      for (unsigned t = 0; t < count; ++t) slots[t] = overflow[1 + t] & full;
       overflow += 1 + count;
     } else {
-      slots[0] = w & full;
-      slots[1] = (w >> h) & full;
-      slots[2] = (w >> (2 * h)) & full;
-      slots[3] = full & ~(slots[0] | slots[1] | slots[2]);
+      const uint64_t low = w & full, high = (w >> kHighPlaneShift) & full;
+      slots[0] = full & ~(low | high);
+      slots[1] = low & ~high;
+      slots[2] = high & ~low;
+      slots[3] = low & high;
       count = kSlots;
-      nb = 1u + (slots[0] != 0) + (slots[1] != 0) + (slots[2] != 0);
+      nb = 1u + (slots[1] != 0) + (slots[2] != 0) + (slots[3] != 0);
     }
     const unsigned na = q.binCount[k];
     double p = 0.0, negNumerator = 0.0;
@@ -113,6 +115,93 @@ inline double windowDistance(const QueryView& q, const StoreView& s, size_t bloc
   double sum = 0.0;
   for (uint32_t k = 0; k < q.variables; ++k) sum += P[k] - Q[k] / q.horizonAsDouble;
   return sum / q.variablesAsDouble;
+}
+
+/// The kLanes distances of a block by the scalar kernel, the block's lanes interleaved
+/// (per variable all eight lanes, so that their independent sums overlap) and without
+/// branches on the stored side. Per variable and lane, from the planes L and H:
+///   column counts (samples per stored label) n3 = |L&H|, n1 = |L| - n3, n2 = |H| - n3,
+///   n0 = h - |L| - |H| + n3; S_Y = sum of c log2 c over them in label (= bin) order;
+///   per query bin i but the last, with its mask a and count |a|: x1 = |a&L|, x2 = |a&H|,
+///   x3 = |a&L&H| give the row c_i3 = x3, c_i1 = x1 - x3, c_i2 = x2 - x3,
+///   c_i0 = |a| - x1 - x2 + x3; the last row is the column counts minus the rows above
+///   (the query's bins partition the samples too).
+/// Three popcounts per row instead of four, none for the last. S_XY adds the cells' c log2 c
+/// row by row in label order: the nonzero terms of InformationDistance in its order (absent
+/// labels count 0 and add +0.0), so every double equals the per-window kernel's bit for
+/// bit. Not for wide queries (pair counting); overflowing lanes are redone per window.
+template <class Popcount>
+inline void blockDistancesInterleaved(const QueryView& q, const StoreView& s, size_t block, double* out,
+                                      double* scratch, Popcount popcount) {
+  if (q.variables == 0 || q.wide) {
+    for (size_t l = 0; l < kLanes; ++l)
+      out[l] = windowDistance(q, s, block, l, scratch, scratch + q.variables, popcount);
+    return;
+  }
+  double* P = scratch;                         // [k][lane]
+  double* Q = scratch + kLanes * q.variables;  // [k][lane]
+  const uint64_t* words = s.words + block * s.variables * kLanes;
+  const double* clogc = q.clogc;
+  const uint64_t full = q.fullMask;
+  const unsigned h = q.horizon;
+  const double logH = q.logHorizon;
+  for (uint32_t k = 0; k < q.variables; ++k) {
+    const uint64_t* w = words + k * kLanes;
+    double* p = P + k * kLanes;
+    double* negNumerator = Q + k * kLanes;
+    const unsigned na = q.binCount[k];
+    if (na == 1) {
+      // Query constant: 0 where the window is constant too, else H(Y) = log2 h - S_Y / h.
+      for (size_t l = 0; l < kLanes; ++l) {
+        const uint64_t low = w[l] & full, high = (w[l] >> kHighPlaneShift) & full;
+        const unsigned cl = popcount(low), ch = popcount(high), n3 = popcount(low & high);
+        const double sy = clogc[h + n3 - cl - ch] + clogc[cl - n3] + clogc[ch - n3] + clogc[n3];
+        const bool constant = (low | high) == 0;
+        p[l] = constant ? 0.0 : logH;
+        negNumerator[l] = constant ? 0.0 : sy;
+      }
+      continue;
+    }
+    const uint64_t* qa = q.masks + q.maskStart[k];
+    const uint8_t* qc = q.maskCount + q.maskStart[k];
+    const double sa = q.marginal[k];
+    for (size_t l = 0; l < kLanes; ++l) {
+      const uint64_t low = w[l] & full, high = (w[l] >> kHighPlaneShift) & full, both = low & high;
+      const unsigned cl = popcount(low), ch = popcount(high), n3 = popcount(both);
+      unsigned r0 = h + n3 - cl - ch, r1 = cl - n3, r2 = ch - n3, r3 = n3;
+      const double sy = clogc[r0] + clogc[r1] + clogc[r2] + clogc[r3];
+      double sxy = 0.0;
+      for (unsigned i = 0; i + 1 < na; ++i) {
+        const uint64_t a = qa[i];
+        const unsigned x1 = popcount(a & low), x2 = popcount(a & high), x3 = popcount(a & both);
+        const unsigned c0 = qc[i] + x3 - x1 - x2, c1 = x1 - x3, c2 = x2 - x3;
+        sxy += clogc[c0];
+        sxy += clogc[c1];
+        sxy += clogc[c2];
+        sxy += clogc[x3];
+        r0 -= c0;
+        r1 -= c1;
+        r2 -= c2;
+        r3 -= x3;
+      }
+      sxy += clogc[r0];
+      sxy += clogc[r1];
+      sxy += clogc[r2];
+      sxy += clogc[r3];
+      const bool constant = (low | high) == 0;
+      // Window constant: H(X) = log2 h - S_X / h; else the joint term (0 - (-x) / h == x / h exactly).
+      p[l] = constant ? logH : 0.0;
+      negNumerator[l] = constant ? sa : -(sa + sy - 2.0 * sxy);
+    }
+  }
+  double sum[kLanes] = {};
+  for (uint32_t k = 0; k < q.variables; ++k)
+    for (size_t l = 0; l < kLanes; ++l) sum[l] += P[k * kLanes + l] - Q[k * kLanes + l] / q.horizonAsDouble;
+  for (size_t l = 0; l < kLanes; ++l) out[l] = sum[l] / q.variablesAsDouble;
+  // Windows with an overflowing variable: the per-window kernel.
+  for (size_t l = 0; l < kLanes; ++l)
+    if (s.overflowStart[block * kLanes + l] != kNoOverflow)
+      out[l] = windowDistance(q, s, block, l, scratch, scratch + q.variables, popcount);
 }
 
 /// POPCNT instruction (for the translation units compiled with it).

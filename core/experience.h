@@ -4,20 +4,20 @@
 #include <cstdint>
 
 #include "core/action_repertoire.h"
-#include "core/experience_window.h"
+#include "core/stored_window.h"
 
 namespace eiha::core {
 
 using ExperienceId = int64_t;  ///< 1, 2, 3... in creation order within one trial
 
-/// One remembered experience: the window of h quantised frames, its value
-/// (future reward), and the actions credited to it.
+/// One remembered experience: the window of h quantised frames (packed once a search
+/// stores it, see StoredWindow), its value (future reward), and the actions credited to it.
 struct Experience {
   ExperienceId id = 0;
   int64_t createdStep = 0;  ///< step (frame index) of the window's newest frame
   double value = 0.0;       ///< future value (MAX rule), decaying every frame
   std::array<uint32_t, kActionCount> actionCounts{};
-  ExperienceWindow window;
+  StoredWindow window;
 
   /// Total action count (merged experiences add up).
   uint64_t mass() const {

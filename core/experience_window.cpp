@@ -1,5 +1,6 @@
 #include "core/experience_window.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -45,32 +46,36 @@ void ExperienceWindow::computeMarginals() {
   const std::vector<double>& clogc = countLogTable(horizon_);
   marginal_.assign(variables_, 0.0);
   constant_.assign(variables_, 0);
+  const bool withMasks = horizon_ <= 64;
+  if (withMasks) {
+    maskStart_.assign(variables_ + 1, 0);
+    masks_.clear();
+  }
+  std::array<uint16_t, 256> counts;
+  std::array<uint64_t, 256> byBin;
   for (size_t k = 0; k < variables_; ++k) {
-    std::array<uint16_t, 256> counts{};
     const uint8_t* x = series(k);
+    size_t top = 0;  // the highest bin present: bins above it count 0 and add nothing
+    for (size_t j = 0; j < horizon_; ++j) top = std::max<size_t>(top, x[j]);
+    std::fill(counts.begin(), counts.begin() + static_cast<std::ptrdiff_t>(top + 1), uint16_t{0});
     for (size_t j = 0; j < horizon_; ++j) ++counts[x[j]];
     double s = 0.0;
     bool constant = false;
-    for (uint16_t c : counts) {
-      s += clogc[c];
-      if (c == horizon_) constant = true;
+    for (size_t b = 0; b <= top; ++b) {
+      s += clogc[counts[b]];
+      if (counts[b] == horizon_) constant = true;
     }
     marginal_[k] = s;
     constant_[k] = constant ? 1 : 0;
-  }
-  if (horizon_ <= 64) {
-    maskStart_.assign(variables_ + 1, 0);
-    masks_.clear();
-    for (size_t k = 0; k < variables_; ++k) {
+    if (withMasks) {
       maskStart_[k] = static_cast<uint32_t>(masks_.size());
-      std::array<uint64_t, 256> byBin{};
-      const uint8_t* x = series(k);
+      std::fill(byBin.begin(), byBin.begin() + static_cast<std::ptrdiff_t>(top + 1), uint64_t{0});
       for (size_t j = 0; j < horizon_; ++j) byBin[x[j]] |= uint64_t{1} << j;
-      for (uint64_t m : byBin)
-        if (m) masks_.push_back(m);
+      for (size_t b = 0; b <= top; ++b)
+        if (byBin[b]) masks_.push_back(byBin[b]);
     }
-    maskStart_[variables_] = static_cast<uint32_t>(masks_.size());
   }
+  if (withMasks) maskStart_[variables_] = static_cast<uint32_t>(masks_.size());
 }
 
 }  // namespace eiha::core

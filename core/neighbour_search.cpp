@@ -33,7 +33,8 @@ class BestHits {
  public:
   BestHits(size_t k, double maxDistance) : k_(k), maxDistance_(maxDistance) { hits_.reserve(k + 1); }
   /// Hits must be closer than this (the radius, or the k-th best once k are kept).
-  double threshold() const { return hits_.size() == k_ ? hits_.front().distance : maxDistance_; }
+  double threshold() const { return full() ? hits_.front().distance : maxDistance_; }
+  bool full() const { return hits_.size() == k_; }
   void offer(const SearchHit& hit) {
     if (!(hit.distance < maxDistance_)) return;
     if (hits_.size() < k_) {
@@ -77,19 +78,32 @@ LinearScanSearch::LinearScanSearch(LinearScanOptions options) : options_(options
 }
 
 void LinearScanSearch::insert(const Experience* experience) {
-  const ExperienceWindow& w = experience->window;
+  const StoredWindow& w = experience->window;
   if (slots_.empty()) {
     variables_ = w.variables();
     horizon_ = w.horizon();
     blocks_.reset();
-    if (horizon_ >= 1 && horizon_ <= kernel::kMaxPackedHorizon && w.hasMasks())
-      blocks_ = std::make_unique<kernel::WindowBlocks>(variables_, horizon_);
+    if (horizon_ >= 1 && horizon_ <= kernel::kMaxPackedHorizon)
+      blocks_ = std::make_shared<kernel::WindowBlocks>(variables_, horizon_);
   }
   if (w.variables() != variables_ || w.horizon() != horizon_)
     throw std::invalid_argument("experience windows differ in shape");
-  if (blocks_) blocks_->append(w);
+  if (blocks_) {
+    if (w.held_) {
+      // The packed record becomes the window's only copy.
+      blocks_->append(*w.held_);
+      w.held_.reset();
+      w.store_ = blocks_;
+      w.slot_ = slots_.size();
+    } else if (w.store_) {
+      blocks_->appendFrom(*w.store_, w.slot_);  // packed in another search: copied, left there
+    } else {
+      throw std::invalid_argument("an experience without a window cannot be searched");
+    }
+  }
   slotOf_[experience->id] = slots_.size();
   slots_.push_back(experience);
+  ids_.push_back(experience->id);
 }
 
 void LinearScanSearch::remove(ExperienceId id) {
@@ -97,12 +111,24 @@ void LinearScanSearch::remove(ExperienceId id) {
   if (it == slotOf_.end()) return;
   const size_t index = it->second;
   slotOf_.erase(it);
-  if (blocks_) blocks_->moveLastTo(index);
+  auto ownsRecord = [&](const StoredWindow& w, size_t slot) { return w.store_ == blocks_ && w.slot_ == slot; };
+  if (blocks_) {
+    const StoredWindow& removed = slots_[index]->window;
+    if (ownsRecord(removed, index)) {
+      removed.held_ = std::make_unique<ExperienceWindow>(blocks_->window(index));
+      removed.store_.reset();
+    }
+    const StoredWindow& moved = slots_.back()->window;
+    blocks_->moveLastTo(index);
+    if (index + 1 != slots_.size() && ownsRecord(moved, slots_.size() - 1)) moved.slot_ = index;
+  }
   if (index + 1 != slots_.size()) {
     slots_[index] = slots_.back();
-    slotOf_[slots_[index]->id] = index;
+    ids_[index] = ids_.back();
+    slotOf_[ids_[index]] = index;
   }
   slots_.pop_back();
+  ids_.pop_back();
 }
 
 double LinearScanSearch::packedBytesPerExperience() const { return blocks_ ? blocks_->bytesPerWindow() : 0.0; }
@@ -110,7 +136,8 @@ double LinearScanSearch::packedBytesPerExperience() const { return blocks_ ? blo
 LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery& query,
                                                      const kernel::WindowBlocks::View& stored, ExperienceId queryId,
                                                      size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
-                                                     const std::function<bool(const Experience&)>& accept) const {
+                                                     const std::function<bool(const Experience&)>& accept,
+                                                     std::atomic<double>* sharedThreshold) const {
   constexpr size_t kLanes = kernel::kLanes;
   RangeResult result;
   BestHits best(k, maxDistance);
@@ -124,17 +151,18 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
     ++result.blocks;
     const size_t lanes = std::min(kLanes, slots_.size() - b * kLanes);
     if (options_.lowerBound) kernel::blockMarginalGaps(query, stored, b, gaps);
-    const double limit = (best.threshold() + 1e-9) * gapPerBit;
+    double threshold = best.threshold();
+    if (sharedThreshold) threshold = std::min(threshold, sharedThreshold->load(std::memory_order_relaxed));
+    const double limit = (threshold + 1e-9) * gapPerBit;
     unsigned live = 0;  // bit l: lane l is a candidate still in the running
     for (size_t l = 0; l < lanes; ++l) {
-      const Experience* e = slots_[b * kLanes + l];
-      if (e->id == queryId) continue;
+      if (ids_[b * kLanes + l] == queryId) continue;
       ++result.candidates;
       if (options_.lowerBound && static_cast<double>(gaps[l]) - n > limit) {
         ++result.pruned;
         continue;
       }
-      if (accept && !accept(*e)) continue;
+      if (accept && !accept(*slots_[b * kLanes + l])) continue;
       live |= 1u << l;
     }
     if (!live) {
@@ -144,6 +172,12 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
     kernel::blockDistances(options_.path, query, stored, b, distances, scratch.data());
     for (size_t l = 0; l < lanes; ++l)
       if (live & (1u << l)) best.offer({slots_[b * kLanes + l], distances[l]});
+    if (sharedThreshold && best.full()) {
+      const double own = best.threshold();
+      double seen = sharedThreshold->load(std::memory_order_relaxed);
+      while (own < seen && !sharedThreshold->compare_exchange_weak(seen, own, std::memory_order_relaxed)) {
+      }
+    }
   }
   result.hits = std::move(best.hits());
   return result;
@@ -151,10 +185,13 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
 
 std::vector<SearchHit> LinearScanSearch::nearestUnpacked(const Experience& query, size_t k, double maxDistance,
                                                          const std::function<bool(const Experience&)>& accept) const {
+  // Windows too long to pack are held unpacked.
+  const ExperienceWindow q = query.window.unpacked();
   std::vector<SearchHit> hits;
   for (const Experience* e : slots_) {
     if (e->id == query.id || (accept && !accept(*e))) continue;
-    const double d = InformationDistance::distance(query.window, e->window);
+    const ExperienceWindow* held = e->window.held();
+    const double d = held ? InformationDistance::distance(q, *held) : InformationDistance::distance(q, e->window);
     if (d < maxDistance) hits.push_back({e, d});
   }
   sortAndCut(hits, k);
@@ -169,20 +206,23 @@ std::vector<SearchHit> LinearScanSearch::nearest(const Experience& query, size_t
     throw std::invalid_argument("experience windows differ in shape");
   if (!blocks_) return nearestUnpacked(query, k, maxDistance, accept);
 
-  const kernel::ExpandedQuery expanded(query.window);
+  const kernel::ExpandedQuery expanded = query.window.expanded();
   const kernel::WindowBlocks::View stored = blocks_->view();
   const size_t blocks = blocks_->blocks();
   const size_t threads = std::min<size_t>(static_cast<size_t>(options_.threads),
                                           std::max<size_t>(1, slots_.size() / LinearScanOptions::kMinPerThread));
   std::vector<RangeResult> parts(threads);
+  std::atomic<double> shared(maxDistance);
+  std::atomic<double>* sharedThreshold = threads > 1 ? &shared : nullptr;
   std::vector<std::thread> helpers;
   const size_t per = (blocks + threads - 1) / threads;
   for (size_t t = 1; t < threads; ++t) {
     const size_t begin = std::min(blocks, t * per), end = std::min(blocks, (t + 1) * per);
-    helpers.emplace_back(
-        [&, t, begin, end] { parts[t] = scan(expanded, stored, query.id, begin, end, k, maxDistance, accept); });
+    helpers.emplace_back([&, t, begin, end] {
+      parts[t] = scan(expanded, stored, query.id, begin, end, k, maxDistance, accept, sharedThreshold);
+    });
   }
-  parts[0] = scan(expanded, stored, query.id, 0, std::min(blocks, per), k, maxDistance, accept);
+  parts[0] = scan(expanded, stored, query.id, 0, std::min(blocks, per), k, maxDistance, accept, sharedThreshold);
   for (std::thread& helper : helpers) helper.join();
 
   std::vector<SearchHit> hits;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -45,17 +46,21 @@ struct LinearScanOptions {
 /// Counters of the candidates LinearScanSearch looked at (since construction).
 struct SearchStatistics {
   uint64_t queries = 0;
-  uint64_t candidates = 0;  ///< stored experiences compared with a query (the query itself excluded)
-  uint64_t pruned = 0;      ///< of those, ruled out by the lower bound
+  uint64_t candidates = 0;     ///< stored experiences compared with a query (the query itself excluded)
+  uint64_t pruned = 0;         ///< of those, ruled out by the lower bound
   uint64_t blocks = 0;         ///< blocks of kernel::kLanes stored windows looked at
   uint64_t blocksSkipped = 0;  ///< of those, skipped without computing distances (no lane left)
-  double prunedFraction() const { return candidates ? static_cast<double>(pruned) / static_cast<double>(candidates) : 0.0; }
+  double prunedFraction() const {
+    return candidates ? static_cast<double>(pruned) / static_cast<double>(candidates) : 0.0;
+  }
 };
 
-/// Exact search comparing the query with every stored experience, over packed
-/// bit-plane copies of the windows (kernel::WindowBlocks: 9 bytes per variable, 963 bytes
-/// at 107 variables and h = 20) with the bit-sliced kernel, whose distances are those of
-/// InformationDistance bit for bit. Blocks of kernel::kLanes windows are computed together;
+/// Exact search comparing the query with every stored experience, over the packed
+/// bit-plane windows (kernel::WindowBlocks: 9 bytes per variable plus 4, 967 bytes at 107
+/// variables and h = 20) with the bit-sliced kernel, whose distances are those of
+/// InformationDistance bit for bit. Inserting an experience whose window is held unpacked
+/// moves the window into the packed storage (its only copy from then on, see StoredWindow);
+/// removing it hands the window back unpacked. Blocks of kernel::kLanes windows are computed together;
 /// a block none of whose windows survives the bound and the filter is skipped.
 ///
 /// Lower bound. For one variable, with the plug-in entropies of the h samples,
@@ -70,7 +75,9 @@ struct SearchStatistics {
 ///   D >= (sum_k |q_X,k - q_Y,k| - N) / (scale N h).
 /// A candidate is skipped when this exceeds the current k-th best distance (or the
 /// radius) by more than 1e-9, far above the rounding of D (~1e-14): a skipped candidate
-/// could never have been a hit, so the results are exactly the full scan's.
+/// could never have been a hit, so the results are exactly the full scan's. With two
+/// threads the k-th best distance is the smaller of the two threads' (shared as it
+/// falls): k hits of either half closer than a candidate keep it out of the merged top k.
 ///
 /// Windows above kernel::kMaxPackedHorizon samples are compared with
 /// InformationDistance directly. With threads > 1 the filter `accept` is called from
@@ -93,7 +100,7 @@ class LinearScanSearch final : public NeighbourSearch {
   struct RangeResult;
   RangeResult scan(const kernel::ExpandedQuery& query, const kernel::WindowBlocks::View& stored, ExperienceId queryId,
                    size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
-                   const std::function<bool(const Experience&)>& accept) const;
+                   const std::function<bool(const Experience&)>& accept, std::atomic<double>* sharedThreshold) const;
   std::vector<SearchHit> nearestUnpacked(const Experience& query, size_t k, double maxDistance,
                                          const std::function<bool(const Experience&)>& accept) const;
 
@@ -101,8 +108,9 @@ class LinearScanSearch final : public NeighbourSearch {
   size_t variables_ = 0;
   size_t horizon_ = 0;
   std::vector<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
+  std::vector<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
   std::unordered_map<ExperienceId, size_t> slotOf_;
-  std::unique_ptr<kernel::WindowBlocks> blocks_;  ///< null when the windows are too long to pack
+  std::shared_ptr<kernel::WindowBlocks> blocks_;  ///< null when the windows are too long to pack
   mutable SearchStatistics statistics_;
 };
 

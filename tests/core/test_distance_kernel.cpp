@@ -6,8 +6,8 @@
 
 #include "core/distance_kernel.h"
 #include "core/information_distance.h"
-#include "tests/support/reference_distance.h"
 #include "tests/core/support_windows.h"
+#include "tests/support/reference_distance.h"
 
 using namespace eiha::core;
 
@@ -127,7 +127,8 @@ TEST_P(EveryPath, QuantisedMarginalGapIsALowerBound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernel, EveryPath,
-                         ::testing::Values(kernel::Path::Portable, kernel::Path::Avx2, kernel::Path::Avx512),
+                         ::testing::Values(kernel::Path::Portable, kernel::Path::Popcnt, kernel::Path::Avx2,
+                                           kernel::Path::Avx512),
                          [](const ::testing::TestParamInfo<kernel::Path>& info) {
                            std::string name = kernel::pathName(info.param);
                            for (char& c : name)
@@ -144,19 +145,78 @@ TEST(KernelDispatch, SelectsTheFastestAvailablePath) {
 }
 
 // 107 variables, h = 20: one 64-bit word and one byte per variable (963 bytes) and the
-// (empty) overflow list of the window; a variable with more than four bins adds its count
-// and its masks to that list.
+// window's 4-byte offset into the overflow lists; a variable with more than four bins adds
+// to the window's list: its length word, the variable's count and one word per bin.
 TEST(WindowBlocks, NineBytesPerVariablePlusRareOverflow) {
   Series s(107, std::vector<uint8_t>(20, 3));
   kernel::WindowBlocks blocks(107, 20);
   blocks.append(windowOf(s));
-  const double list = sizeof(std::vector<uint32_t>);
-  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 963.0 + list);
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 967.0);
   for (size_t j = 0; j < 20; ++j) s[0][j] = static_cast<uint8_t>(j % 4);  // 4 bins: still in the word
   blocks.append(windowOf(s));
-  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 963.0 + list);
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 967.0);
   for (size_t j = 0; j < 20; ++j) s[1][j] = static_cast<uint8_t>(j % 5);  // 5 bins: overflow
   blocks.append(windowOf(s));
-  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 963.0 + list + (1 + 5) * 4 / 3.0);
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 967.0 + (1 + 1 + 5) * 4 / 3.0);
+  blocks.moveLastTo(0);  // the first window leaves, the overflowing one takes its place
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 967.0 + (1 + 1 + 5) * 4 / 2.0);
+  blocks.moveLastTo(0);  // now the overflowing window leaves: its list no longer counts
+  EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), 967.0);
   EXPECT_THROW(kernel::WindowBlocks(107, 22), std::invalid_argument);
+}
+
+// The packed record is the whole window: unpacking gives back every bin, the marginal terms
+// bit for bit and the masks, for windows in the word (up to four bins below 16), with more
+// bins or with bins from 16 up (overflow lists), after removals move records; a query read
+// from the packed record is the query of the original window.
+TEST(WindowBlocks, UnpackGivesTheOriginalWindowBack) {
+  std::mt19937 rng(47);
+  kernel::WindowBlocks blocks(30, 20);
+  std::vector<Series> originals;
+  for (int i = 0; i < 21; ++i) {
+    Series s = randomSeries(rng, 30, 20, i % 3 == 0 ? 16 : 8);
+    if (i % 5 == 0) s[7] = std::vector<uint8_t>(20, 200);  // constant, bin 200
+    if (i % 7 == 0)
+      for (size_t j = 0; j < 20; ++j) s[9][j] = j % 2 ? 17 : 3;  // bins 3 and 17
+    originals.push_back(s);
+    blocks.append(windowOf(s));
+  }
+  auto check = [&] {
+    ASSERT_EQ(blocks.size(), originals.size());
+    for (size_t i = 0; i < originals.size(); ++i) {
+      const ExperienceWindow original = windowOf(originals[i]);
+      const ExperienceWindow unpacked = blocks.window(i);
+      ASSERT_EQ(unpacked.bins(), original.bins()) << "window " << i;
+      for (size_t k = 0; k < 30; ++k) {
+        ASSERT_EQ(unpacked.marginalTerm(k), original.marginalTerm(k));
+        ASSERT_EQ(unpacked.isConstant(k), original.isConstant(k));
+        ASSERT_EQ(unpacked.maskCount(k), original.maskCount(k));
+        for (size_t t = 0; t < original.maskCount(k); ++t)
+          ASSERT_EQ(unpacked.masksBegin(k)[t], original.masksBegin(k)[t]);
+        ASSERT_EQ(blocks.bin(i, k, 13), originals[i][k][13]);
+      }
+      const kernel::ExpandedQuery fromRecord(blocks, i), fromWindow(original);
+      const ExperienceWindow other = windowOf(originals[(i + 1) % originals.size()]);
+      ASSERT_EQ(kernel::distance(kernel::Path::Portable, other, original),
+                InformationDistance::distance(other, original));
+      kernel::WindowBlocks single(30, 20);
+      single.append(other);
+      std::vector<double> scratch(2 * kernel::kLanes * 30);
+      double a[kernel::kLanes], b[kernel::kLanes];
+      kernel::blockDistances(kernel::Path::Portable, fromRecord, single.view(), 0, a, scratch.data());
+      kernel::blockDistances(kernel::Path::Portable, fromWindow, single.view(), 0, b, scratch.data());
+      ASSERT_EQ(a[0], b[0]);
+      ASSERT_EQ(a[0], InformationDistance::distance(original, other));
+    }
+  };
+  check();
+  for (size_t index : {0u, 5u, 18u, 3u}) {
+    blocks.moveLastTo(index);
+    originals[index] = originals.back();
+    originals.pop_back();
+    check();
+  }
+  kernel::WindowBlocks copy(30, 20);
+  copy.appendFrom(blocks, 2);
+  EXPECT_EQ(copy.window(0).bins(), windowOf(originals[2]).bins());
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <map>
 #include <random>
 #include <set>
 
@@ -52,10 +53,19 @@ TEST(LinearScanSearch, KNearestBelowRadiusInOrder) {
 
 namespace {
 
+/// The windows of clusteredPool's experiences as made, kept apart from the experiences
+/// (whose windows the search packs), for the expected results.
+std::map<const Experience*, ExperienceWindow>& originals() {
+  static std::map<const Experience*, ExperienceWindow> windows;
+  return windows;
+}
+const ExperienceWindow& originalWindow(const Experience& e) { return originals().at(&e); }
+
 /// Experiences around a few prototypes (each variable of a prototype re-drawn with
 /// probability `noise`), so that near and far candidates both occur and the bound prunes.
 std::vector<std::unique_ptr<Experience>> clusteredPool(std::mt19937& rng, size_t count, size_t vars, size_t h,
                                                        double noise) {
+  originals().clear();  // one pool at a time
   std::vector<std::vector<uint8_t>> prototypes;
   for (int p = 0; p < 5; ++p) {
     std::vector<uint8_t> bins(vars * h);
@@ -77,6 +87,7 @@ std::vector<std::unique_ptr<Experience>> clusteredPool(std::mt19937& rng, size_t
     e->id = static_cast<ExperienceId>(i + 1);
     e->createdStep = static_cast<int64_t>(i);
     e->window = ExperienceWindow(vars, h, bins);
+    originals()[e.get()] = *e->window.held();
     pool.push_back(std::move(e));
   }
   return pool;
@@ -90,7 +101,7 @@ std::vector<std::pair<double, ExperienceId>> fullSort(const std::vector<std::uni
   std::vector<std::pair<double, ExperienceId>> all;
   for (const auto& e : pool) {
     if (e->id == query.id || removed.count(e->id) || (accept && !accept(*e))) continue;
-    const double d = InformationDistance::distance(query.window, e->window);
+    const double d = InformationDistance::distance(originalWindow(query), originalWindow(*e));
     if (d < radius) all.push_back({d, e->id});
   }
   std::sort(all.begin(), all.end());
@@ -162,24 +173,22 @@ TEST_P(PackedScan, ReturnsTheFullSortsHits) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Search, PackedScan,
-                         ::testing::Values(ScanCase{kernel::Path::Portable, 1, true},
-                                           ScanCase{kernel::Path::Portable, 2, false},
-                                           ScanCase{kernel::Path::Avx2, 2, true},
-                                           ScanCase{kernel::Path::Avx512, 1, true},
-                                           ScanCase{kernel::Path::Avx512, 2, true},
-                                           ScanCase{kernel::Path::Avx512, 1, false}),
-                         [](const ::testing::TestParamInfo<ScanCase>& info) {
-                           std::string name = kernel::pathName(info.param.path);
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name + "_threads" + std::to_string(info.param.threads) +
-                                  (info.param.lowerBound ? "_bound" : "_nobound");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Search, PackedScan,
+    ::testing::Values(ScanCase{kernel::Path::Portable, 1, true}, ScanCase{kernel::Path::Portable, 2, false},
+                      ScanCase{kernel::Path::Popcnt, 2, true}, ScanCase{kernel::Path::Avx2, 2, true},
+                      ScanCase{kernel::Path::Avx512, 1, true}, ScanCase{kernel::Path::Avx512, 2, true},
+                      ScanCase{kernel::Path::Avx512, 1, false}),
+    [](const ::testing::TestParamInfo<ScanCase>& info) {
+      std::string name = kernel::pathName(info.param.path);
+      for (char& c : name)
+        if (c == '-') c = '_';
+      return name + "_threads" + std::to_string(info.param.threads) + (info.param.lowerBound ? "_bound" : "_nobound");
+    });
 
-// 107 variables, h = 20: the packed storage is one 64-bit word of masks and one byte of
-// quantised marginal per variable, 107 * 9 = 963 bytes, with 2 bins per variable as here,
-// and the window's empty overflow list.
+// 107 variables, h = 20: the packed storage is one 64-bit word of label planes and bins
+// present and one byte of quantised marginal per variable, 107 * 9 = 963 bytes, with 2 bins
+// per variable as here, and the window's 4-byte offset into the (empty) overflow lists.
 TEST(LinearScanSearch, PackedStorageIsCountedPerExperience) {
   std::vector<uint8_t> bins(107 * 20);
   for (size_t i = 0; i < bins.size(); ++i) bins[i] = static_cast<uint8_t>(i % 2);
@@ -188,7 +197,52 @@ TEST(LinearScanSearch, PackedStorageIsCountedPerExperience) {
   e.window = ExperienceWindow(107, 20, bins);
   LinearScanSearch search;
   search.insert(&e);
-  EXPECT_DOUBLE_EQ(search.packedBytesPerExperience(), 963.0 + sizeof(std::vector<uint32_t>));
+  EXPECT_DOUBLE_EQ(search.packedBytesPerExperience(), 967.0);
+  EXPECT_TRUE(e.window.isPacked());
+  EXPECT_EQ(e.window.held(), nullptr);
+}
+
+// Inserting moves an experience's window into the packed storage (its only copy); it reads
+// the same bins and distances from there, also after removals move records, and removal
+// hands it back unpacked. A second search copies the record and leaves the window where it is.
+TEST(LinearScanSearch, WindowsLiveInThePackedStorageWhileStored) {
+  std::mt19937 rng(53);
+  std::vector<std::unique_ptr<Experience>> pool;
+  std::vector<ExperienceWindow> originals;
+  LinearScanSearch search;
+  for (ExperienceId id = 1; id <= 20; ++id) {
+    pool.push_back(randomExperience(rng, id, 12, 20));
+    originals.push_back(*pool.back()->window.held());
+    search.insert(pool.back().get());
+    ASSERT_TRUE(pool.back()->window.isPacked());
+  }
+  LinearScanSearch second;
+  for (const auto& e : pool) second.insert(e.get());
+  search.remove(3);
+  search.remove(20);
+  search.remove(1);
+  second.remove(5);
+  for (size_t i = 0; i < pool.size(); ++i) {
+    const StoredWindow& w = pool[i]->window;
+    const bool removed = pool[i]->id == 3 || pool[i]->id == 20 || pool[i]->id == 1;
+    EXPECT_EQ(w.isPacked(), !removed) << "experience " << pool[i]->id;
+    EXPECT_EQ(w.held() != nullptr, removed);
+    EXPECT_EQ(w.unpacked().bins(), originals[i].bins());
+    EXPECT_EQ(w.at(4, 7), originals[i].at(4, 7));
+    EXPECT_EQ(InformationDistance::distance(w, originals[0]),
+              InformationDistance::distance(originals[i], originals[0]));
+  }
+  const auto hits = search.nearest(*pool[9], 3, 1e9, nullptr);
+  const auto again =
+      second.nearest(*pool[9], 3, 1e9, [](const Experience& e) { return e.id != 3 && e.id != 20 && e.id != 1; });
+  ASSERT_EQ(hits.size(), 3u);
+  for (size_t i = 0; i < hits.size(); ++i) {
+    EXPECT_EQ(hits[i].experience->id, again[i].experience->id);
+    EXPECT_EQ(hits[i].distance, InformationDistance::distance(originals[9], originals[hits[i].experience->id - 1]));
+  }
+  Experience copy = *pool[9];
+  EXPECT_FALSE(copy.window.isPacked());
+  EXPECT_EQ(copy.window.held()->bins(), originals[9].bins());
 }
 
 // Windows above 32 samples are compared unpacked, with the same results.
