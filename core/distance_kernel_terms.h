@@ -117,6 +117,45 @@ inline double windowDistance(const QueryView& q, const StoreView& s, size_t bloc
   return sum / q.variablesAsDouble;
 }
 
+/// One variable of a block's eight lanes for a query variable of na >= 2 bins (na = NA,
+/// or q.binCount[k] when NA is 0): see blockDistancesInterleaved.
+template <unsigned NA, class Popcount>
+inline void interleavedRows(const uint64_t* w, const uint64_t* qa, const uint8_t* qc, unsigned na, double sa,
+                            const QueryView& q, double* p, double* negNumerator, Popcount popcount) {
+  const double* clogc = q.clogc;
+  const uint64_t full = q.fullMask;
+  const unsigned h = q.horizon;
+  const unsigned rows = NA ? NA : na;
+  for (size_t l = 0; l < kLanes; ++l) {
+    const uint64_t low = w[l] & full, high = (w[l] >> kHighPlaneShift) & full, both = low & high;
+    const unsigned cl = popcount(low), ch = popcount(high), n3 = popcount(both);
+    unsigned r0 = h + n3 - cl - ch, r1 = cl - n3, r2 = ch - n3, r3 = n3;
+    const double sy = clogc[r0] + clogc[r1] + clogc[r2] + clogc[r3];
+    double sxy = 0.0;
+    for (unsigned i = 0; i + 1 < rows; ++i) {
+      const uint64_t a = qa[i];
+      const unsigned x1 = popcount(a & low), x2 = popcount(a & high), x3 = popcount(a & both);
+      const unsigned c0 = qc[i] + x3 - x1 - x2, c1 = x1 - x3, c2 = x2 - x3;
+      sxy += clogc[c0];
+      sxy += clogc[c1];
+      sxy += clogc[c2];
+      sxy += clogc[x3];
+      r0 -= c0;
+      r1 -= c1;
+      r2 -= c2;
+      r3 -= x3;
+    }
+    sxy += clogc[r0];
+    sxy += clogc[r1];
+    sxy += clogc[r2];
+    sxy += clogc[r3];
+    const bool constant = (low | high) == 0;
+    // Window constant: H(X) = log2 h - S_X / h; else the joint term (0 - (-x) / h == x / h exactly).
+    p[l] = constant ? q.logHorizon : 0.0;
+    negNumerator[l] = constant ? sa : -(sa + sy - 2.0 * sxy);
+  }
+}
+
 /// The kLanes distances of a block by the scalar kernel, the block's lanes interleaved
 /// (per variable all eight lanes, so that their independent sums overlap) and without
 /// branches on the stored side. Per variable and lane, from the planes L and H:
@@ -165,33 +204,19 @@ inline void blockDistancesInterleaved(const QueryView& q, const StoreView& s, si
     const uint64_t* qa = q.masks + q.maskStart[k];
     const uint8_t* qc = q.maskCount + q.maskStart[k];
     const double sa = q.marginal[k];
-    for (size_t l = 0; l < kLanes; ++l) {
-      const uint64_t low = w[l] & full, high = (w[l] >> kHighPlaneShift) & full, both = low & high;
-      const unsigned cl = popcount(low), ch = popcount(high), n3 = popcount(both);
-      unsigned r0 = h + n3 - cl - ch, r1 = cl - n3, r2 = ch - n3, r3 = n3;
-      const double sy = clogc[r0] + clogc[r1] + clogc[r2] + clogc[r3];
-      double sxy = 0.0;
-      for (unsigned i = 0; i + 1 < na; ++i) {
-        const uint64_t a = qa[i];
-        const unsigned x1 = popcount(a & low), x2 = popcount(a & high), x3 = popcount(a & both);
-        const unsigned c0 = qc[i] + x3 - x1 - x2, c1 = x1 - x3, c2 = x2 - x3;
-        sxy += clogc[c0];
-        sxy += clogc[c1];
-        sxy += clogc[c2];
-        sxy += clogc[x3];
-        r0 -= c0;
-        r1 -= c1;
-        r2 -= c2;
-        r3 -= x3;
-      }
-      sxy += clogc[r0];
-      sxy += clogc[r1];
-      sxy += clogc[r2];
-      sxy += clogc[r3];
-      const bool constant = (low | high) == 0;
-      // Window constant: H(X) = log2 h - S_X / h; else the joint term (0 - (-x) / h == x / h exactly).
-      p[l] = constant ? logH : 0.0;
-      negNumerator[l] = constant ? sa : -(sa + sy - 2.0 * sxy);
+    // The usual bin counts with the row loop unrolled (the same operations in the same order).
+    switch (na) {
+      case 2:
+        interleavedRows<2>(w, qa, qc, na, sa, q, p, negNumerator, popcount);
+        break;
+      case 3:
+        interleavedRows<3>(w, qa, qc, na, sa, q, p, negNumerator, popcount);
+        break;
+      case 4:
+        interleavedRows<4>(w, qa, qc, na, sa, q, p, negNumerator, popcount);
+        break;
+      default:
+        interleavedRows<0>(w, qa, qc, na, sa, q, p, negNumerator, popcount);
     }
   }
   double sum[kLanes] = {};
