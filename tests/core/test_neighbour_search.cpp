@@ -243,6 +243,15 @@ TEST(LinearScanSearch, WindowsLiveInThePackedStorageWhileStored) {
   Experience copy = *pool[9];
   EXPECT_FALSE(copy.window.isPacked());
   EXPECT_EQ(copy.window.held()->bins(), originals[9].bins());
+  // The packed storage outlives its search while a window is held there.
+  auto lone = randomExperience(rng, 99, 12, 20);
+  const ExperienceWindow loneOriginal = *lone->window.held();
+  {
+    LinearScanSearch temporary;
+    temporary.insert(lone.get());
+  }
+  EXPECT_TRUE(lone->window.isPacked());
+  EXPECT_EQ(lone->window.unpacked().bins(), loneOriginal.bins());
 }
 
 // Windows above 32 samples are compared unpacked, with the same results.
