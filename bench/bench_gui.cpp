@@ -18,6 +18,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <ctime>
 #include <functional>
 #include <optional>
 #include <random>
@@ -70,6 +71,7 @@ void BM_MapRepaint10kNewData(benchmark::State& state) {
   QImage target(map.size(), QImage::Format_ARGB32_Premultiplied);
   for (auto _ : state) {
     map.setPoints(points);
+    map.rebuildCache();  // the same points again would keep the cached layer
     map.setCurrent(5);
     map.setNeighbours({1, 2, 3, 4, 6, 7});
     QPainter painter(&target);
@@ -101,14 +103,24 @@ BENCHMARK(BM_MapRepaint10kCached)->Unit(benchmark::kMillisecond);
 struct Stalls {
   double max_ms = 0, p99_ms = 0, mean_ms = 0;
   int64_t samples = 0, steps = 0;
+  double cpu_ms = 0;  ///< CPU time of the GUI thread during the probe (what a loaded machine cannot inflate)
 };
+
+/// CPU time of the calling thread, ms.
+double threadCpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec * 1e3 + now.tv_nsec / 1e6;
+}
 
 /// Event-loop gaps on the GUI thread, sampled by a 5 ms timer while `during` runs
 /// on each tick (nothing when empty) until `done` holds or `seconds` pass.
 struct Probe {
   std::vector<double> gaps_ms;
+  double cpu_ms = 0;
   Stalls stalls() const {
     Stalls result;
+    result.cpu_ms = cpu_ms;
     std::vector<double> stalls;
     for (double g : gaps_ms) stalls.push_back(std::max(0.0, g - 5.0));
     std::sort(stalls.begin(), stalls.end());
@@ -139,8 +151,10 @@ Probe probeLoop(double seconds, const std::function<bool()>& done, const std::fu
     if (during) during();
     if (wall.elapsed() >= seconds * 1000 || (done && done())) loop.quit();
   });
+  const double cpuStart_ms = threadCpu_ms();
   tick.start();
   loop.exec();
+  probe.cpu_ms = threadCpu_ms() - cpuStart_ms;
   return probe;
 }
 
@@ -173,6 +187,7 @@ void report(benchmark::State& state, const Stalls& s) {
   state.counters["stall_mean_ms"] = s.mean_ms;
   state.counters["probe_samples"] = static_cast<double>(s.samples);
   state.counters["engine_steps"] = static_cast<double>(s.steps);
+  state.counters["gui_cpu_ms"] = s.cpu_ms;
 }
 
 void BM_EventLoopStallIdleWindow(benchmark::State& state) {
@@ -309,6 +324,7 @@ void BM_ExploreSliderScrub(benchmark::State& state) {
     int direction = 1;
     int64_t moves = 0;
     slider->setValue(0);
+    const int64_t shownBefore = explore->positionsShown();
     const Probe probe = probeLoop(10.0, {}, [&] {
       int next = slider->value() + 7 * direction;
       if (next > slider->maximum() || next < 0) {
@@ -319,6 +335,9 @@ void BM_ExploreSliderScrub(benchmark::State& state) {
       ++moves;
     });
     report(state, probe.stalls());
+    const int64_t shown = explore->positionsShown() - shownBefore;
+    state.counters["positions_shown"] = static_cast<double>(shown);
+    state.counters["gui_cpu_per_position_ms"] = shown > 0 ? probe.cpu_ms / static_cast<double>(shown) : 0.0;
     // One full paint of each view at the last position, ms (what a shown position costs).
     const auto paint_ms = [](QWidget* widget) {
       QElapsedTimer painting;

@@ -1,6 +1,7 @@
 #include "widgets/action_timeline.h"
 
 #include <QHelpEvent>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QToolTip>
 
@@ -26,54 +27,58 @@ void ActionTimeline::startAction(double t_s, int action, const QString& name) {
   endAction(t_s);
   blocks_.push_back({t_s, std::nullopt, action, name});
   now_s_ = std::max(now_s_, t_s);
-  update();
+  invalidate();
 }
 
 void ActionTimeline::endAction(double t_s) {
   if (!blocks_.empty() && !blocks_.back().end_s) blocks_.back().end_s = std::max(t_s, blocks_.back().start_s);
-  update();
+  invalidate();
 }
 
 void ActionTimeline::addTurn(const Turn& turn) {
   turns_.push_back(turn);
-  update();
+  invalidate();
 }
 
 void ActionTimeline::addLearnedMarker(const LearnedMarker& marker) {
   markers_.push_back(marker);
-  update();
+  invalidate();
 }
 
 void ActionTimeline::setTurns(std::vector<Turn> turns) {
   turns_ = std::move(turns);
-  update();
+  invalidate();
 }
 
 void ActionTimeline::setLearnedMarkers(std::vector<LearnedMarker> markers) {
   markers_ = std::move(markers);
-  update();
+  invalidate();
 }
 
 void ActionTimeline::setBlocks(std::vector<ActionBlock> blocks) {
   blocks_ = std::move(blocks);
-  update();
+  invalidate();
 }
 
 void ActionTimeline::setNow(double t_s) {
   now_s_ = t_s;
-  update();
+  invalidate();
 }
 
 void ActionTimeline::setTimeWindow(double start_s, double end_s) {
   if (!(end_s > start_s)) end_s = start_s + 1.0;
   start_s_ = start_s;
   end_s_ = end_s;
-  update();
+  invalidate();
 }
 
 void ActionTimeline::setCursor(std::optional<double> t_s) {
+  if (t_s == cursor_s_) return;
+  // Only the strips under the old and the new cursor are repainted (from the cached image).
+  const QRectF plot = plotRect();
+  for (const std::optional<double>& at : {cursor_s_, t_s})
+    if (at) update(QRectF(xOf(*at) - 3, plot.top() - 1, 6, plot.height() + 2).toAlignedRect());
   cursor_s_ = t_s;
-  update();
 }
 
 void ActionTimeline::clear() {
@@ -81,6 +86,11 @@ void ActionTimeline::clear() {
   turns_.clear();
   markers_.clear();
   now_s_ = 0.0;
+  invalidate();
+}
+
+void ActionTimeline::invalidate() {
+  cacheValid_ = false;
   update();
 }
 
@@ -124,11 +134,35 @@ bool ActionTimeline::event(QEvent* event) {
     }
     return true;
   }
+  if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange ||
+      event->type() == QEvent::StyleChange || event->type() == QEvent::Resize)
+    cacheValid_ = false;
   return QWidget::event(event);
 }
 
-void ActionTimeline::paintEvent(QPaintEvent*) {
+void ActionTimeline::paintEvent(QPaintEvent* event) {
+  const qreal ratio = devicePixelRatioF();
+  if (!cacheValid_ || cache_.size() != size() * ratio) {
+    cache_ = QImage(size() * ratio, QImage::Format_ARGB32_Premultiplied);
+    cache_.setDevicePixelRatio(ratio);
+    QPainter cachePainter(&cache_);
+    cachePainter.setFont(font());
+    paintContent(cachePainter);
+    cacheValid_ = true;
+  }
   QPainter painter(this);
+  const QRect exposed = event->rect();
+  painter.drawImage(exposed, cache_, QRectF(QPointF(exposed.topLeft()) * ratio, QSizeF(exposed.size()) * ratio));
+  if (cursor_s_) {
+    const QRectF plot = plotRect();
+    painter.setClipRect(plot);
+    painter.setPen(QPen(QColor(0xe0, 0x30, 0x30), 1.5));
+    const double x = xOf(*cursor_s_);
+    painter.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+  }
+}
+
+void ActionTimeline::paintContent(QPainter& painter) const {
   painter.fillRect(rect(), palette().base());
   const QRectF plot = plotRect();
   if (plot.width() <= 0 || plot.height() <= 0) return;
@@ -192,11 +226,6 @@ void ActionTimeline::paintEvent(QPaintEvent*) {
     painter.fillRect(flag, colour);
     painter.setPen(Qt::white);
     painter.drawText(flag, Qt::AlignCenter, marker.label);
-  }
-  if (cursor_s_) {
-    painter.setPen(QPen(QColor(0xe0, 0x30, 0x30), 1.5));
-    const double x = xOf(*cursor_s_);
-    painter.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
   }
   painter.setClipping(false);
   painter.setFont(small);

@@ -3,6 +3,7 @@
 #include <optional>
 #include <vector>
 
+#include <QImage>
 #include <QString>
 #include <QWidget>
 
@@ -11,7 +12,10 @@ namespace eiha::widgets {
 /// The robot's actions over trial time as labelled blocks (names, not
 /// numbers), the behaviour turns detected so far on a second lane, and
 /// markers where a game's learning criterion was met. Times in seconds of
-/// trial time; data must arrive in time order. GUI thread only.
+/// trial time; data must arrive in time order. Everything but the cursor is
+/// drawn into a cached image when the data, the window or the size change;
+/// moving the cursor repaints only the strips under its old and new place.
+/// GUI thread only.
 class ActionTimeline : public QWidget {
   Q_OBJECT
  public:
@@ -53,7 +57,9 @@ class ActionTimeline : public QWidget {
   /// Trial time "now" (the end of open blocks), seconds.
   void setNow(double t_s);
   void setTimeWindow(double start_s, double end_s);
+  /// A vertical cursor (explore mode), or nullopt for none.
   void setCursor(std::optional<double> t_s);
+  std::optional<double> cursor() const { return cursor_s_; }
   void clear();
 
   const std::vector<ActionBlock>& blocks() const { return blocks_; }
@@ -69,6 +75,10 @@ class ActionTimeline : public QWidget {
   bool event(QEvent* event) override;
 
  private:
+  /// Everything but the cursor (into the cache).
+  void paintContent(QPainter& painter) const;
+  /// The data changed: the cache is redrawn at the next paint.
+  void invalidate();
   double xOf(double t_s) const;
   double timeAt(double x) const;
   QRectF plotRect() const;
@@ -79,6 +89,8 @@ class ActionTimeline : public QWidget {
   double start_s_ = 0.0;
   double end_s_ = 30.0;
   std::optional<double> cursor_s_;
+  QImage cache_;  // device pixels
+  bool cacheValid_ = false;
 };
 
 }  // namespace eiha::widgets

@@ -28,13 +28,26 @@ ExperienceMapView::ExperienceMapView(QWidget* parent) : QWidget(parent) {
 }
 
 void ExperienceMapView::setPoints(std::vector<MapPoint> points) {
+  // The same dots in the same places, colours and sizes (a new value within its
+  // colour step, explore scrubbing between two steps): the cached layer stays.
+  const bool sameIds = points.size() == points_.size() &&
+                       std::equal(points.begin(), points.end(), points_.begin(),
+                                  [](const MapPoint& a, const MapPoint& b) { return a.id == b.id; });
+  const bool drawnAlike = sameIds && std::equal(points.begin(), points.end(), points_.begin(),
+                                                [this](const MapPoint& a, const MapPoint& b) {
+                                                  return a.x == b.x && a.y == b.y && colourStep(a) == colourStep(b) &&
+                                                         sizeStep(a) == sizeStep(b);
+                                                });
   points_ = std::move(points);
-  indexById_.clear();
-  indexById_.reserve(points_.size());
-  for (size_t i = 0; i < points_.size(); ++i) indexById_[points_[i].id] = i;
-  if (hovered_ && !indexById_.count(*hovered_)) hovered_.reset();
+  if (!sameIds) {
+    indexById_.clear();
+    indexById_.reserve(points_.size());
+    for (size_t i = 0; i < points_.size(); ++i) indexById_[points_[i].id] = i;
+    if (hovered_ && !indexById_.count(*hovered_)) hovered_.reset();
+  }
+  const QRectF before = bounds_;
   updateBounds();
-  cacheValid_ = false;
+  if (!drawnAlike || bounds_ != before) cacheValid_ = false;
   update();
 }
 
@@ -125,6 +138,14 @@ double ExperienceMapView::dotSize(const MapPoint& point) const {
   return point.mass < 2 ? 4.0 : point.mass < 10 ? 6.0 : 8.0;
 }
 
+int ExperienceMapView::colourStep(const MapPoint& p) const {
+  if (mode_ == ColourMode::DominantAction) return std::clamp(p.dominantAction + 1, 0, 11);
+  const double t = std::clamp((p.value - valueLo_) / (valueHi_ - valueLo_), 0.0, 1.0);
+  return std::min(kValueColourSteps - 1, static_cast<int>(t * kValueColourSteps));
+}
+
+int ExperienceMapView::sizeStep(const MapPoint& p) { return p.mass < 2 ? 0 : p.mass < 10 ? 1 : 2; }
+
 void ExperienceMapView::rebuildCache() {
   const qreal ratio = devicePixelRatioF();
   cache_ = QImage(size() * ratio, QImage::Format_ARGB32_Premultiplied);
@@ -145,15 +166,7 @@ void ExperienceMapView::rebuildCache() {
   for (size_t i = 0; i < points_.size(); i += stride) {
     const MapPoint& p = points_[i];
     const QPointF at = widgetPosition(p);
-    int colourStep;
-    if (mode_ == ColourMode::Value) {
-      const double t = std::clamp((p.value - valueLo_) / (valueHi_ - valueLo_), 0.0, 1.0);
-      colourStep = std::min(kValueColourSteps - 1, static_cast<int>(t * kValueColourSteps));
-    } else {
-      colourStep = std::clamp(p.dominantAction + 1, 0, 11);
-    }
-    const int sizeStep = p.mass < 2 ? 0 : p.mass < 10 ? 1 : 2;
-    groups[static_cast<size_t>(colourStep * kSizeSteps + sizeStep)].push_back(at);
+    groups[static_cast<size_t>(colourStep(p) * kSizeSteps + sizeStep(p))].push_back(at);
     const int column = std::clamp(static_cast<int>(at.x()) / kGridCell, 0, gridColumns_ - 1);
     const int row = std::clamp(static_cast<int>(at.y()) / kGridCell, 0, gridRows_ - 1);
     grid_[static_cast<size_t>(row * gridColumns_ + column)].push_back(static_cast<uint32_t>(i));

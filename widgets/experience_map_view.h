@@ -32,8 +32,9 @@ struct MapPoint {
 ///
 /// Built for 10k+ points: the dots are rendered once into a cached image
 /// (one pre-rendered dot sprite per colour and size, blitted per point) whenever the
-/// data, colours or size change; paintEvent blits it and draws only the
-/// highlights. The data-to-screen mapping only grows (and shrinks when the
+/// data, colours or size change (new points drawn exactly as the old ones, e.g.
+/// a value change within a colour step, keep it); paintEvent blits it and draws
+/// only the highlights. The data-to-screen mapping only grows (and shrinks when the
 /// data occupy a small part of it), so points do not jump when the set
 /// changes. Hover uses a screen-space grid hash. GUI thread only.
 ///
@@ -106,6 +107,9 @@ class ExperienceMapView : public QWidget {
   void updateBounds();
   QRectF plotRect() const;
   QColor colourOf(const MapPoint& point) const;
+  /// The dot's colour group (value quantised, or dominant action + 1) and size group (by mass).
+  int colourStep(const MapPoint& point) const;
+  static int sizeStep(const MapPoint& point);
   double dotSize(const MapPoint& point) const;
   void paintLegend(QPainter& painter) const;
 

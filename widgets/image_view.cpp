@@ -39,8 +39,16 @@ void ImageView::paintEvent(QPaintEvent*) {
   const QTransform transform = imageToWidget();
   const QRectF target = transform.mapRect(QRectF(QPointF(0, 0), QSizeF(imageSize())));
   if (hasImage()) {
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, image_.width() < target.width());
-    painter.drawImage(target, image_);
+    // Scaled once per image and size: an overlay change (explore scrubbing) only blits it.
+    const qreal ratio = devicePixelRatioF();
+    const QSize scaledSize = (target.size() * ratio).toSize();
+    if (scaledKey_ != image_.cacheKey() || scaled_.size() != scaledSize) {
+      scaled_ = image_.scaled(scaledSize, Qt::IgnoreAspectRatio,
+                              image_.width() < target.width() ? Qt::SmoothTransformation : Qt::FastTransformation);
+      scaled_.setDevicePixelRatio(ratio);
+      scaledKey_ = image_.cacheKey();
+    }
+    painter.drawImage(target.topLeft(), scaled_);
   } else {
     painter.fillRect(target, QColor(0x30, 0x33, 0x37));
     painter.setPen(QColor(0xa0, 0xa0, 0xa0));

@@ -10,7 +10,8 @@ namespace eiha::widgets {
 /// Base of the camera views: paints an image scaled to fit (aspect kept,
 /// centred, letterboxed) and lets subclasses draw overlays in image pixel
 /// coordinates. Before the first image it shows a placeholder text and lays
-/// overlays out on a nominal image size. GUI thread only.
+/// overlays out on a nominal image size. The image is scaled once per image
+/// and widget size (kept for repaints of the overlay alone). GUI thread only.
 class ImageView : public QWidget {
   Q_OBJECT
  public:
@@ -37,6 +38,8 @@ class ImageView : public QWidget {
  private:
   QSize imageSize() const { return hasImage() ? image_.size() : nominalSize_; }
   QImage image_;
+  QImage scaled_;  // image_ at the size shown, device pixels
+  qint64 scaledKey_ = 0;
   QSize nominalSize_{320, 240};
   QString placeholder_;
 };

@@ -47,7 +47,13 @@ ScoresPlot::ScoresPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot
   plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
   plot_->setNoAntialiasingOnDrag(true);
 
+  // The cursor on a layer of its own with its own paint buffer: moving it redraws
+  // one line and composes the buffers, never the four graphs (explore scrubbing).
+  plot_->addLayer(QStringLiteral("cursor"), plot_->layer(QStringLiteral("legend")), QCustomPlot::limAbove);
+  cursorLayer_ = plot_->layer(QStringLiteral("cursor"));
+  cursorLayer_->setMode(QCPLayer::lmBuffered);
   cursor_ = new QCPItemStraightLine(plot_);
+  cursor_->setLayer(cursorLayer_);
   cursor_->setPen(QPen(QColor(0xe0, 0x30, 0x30), 1.5));
   cursor_->setVisible(false);
   cursor_->setClipToAxisRect(true);
@@ -72,12 +78,15 @@ void ScoresPlot::setTimeWindow(double start_s, double end_s) {
 }
 
 void ScoresPlot::setCursor(std::optional<double> t_s) {
+  if (t_s == cursor_s_) return;
+  cursor_s_ = t_s;
   cursor_->setVisible(t_s.has_value());
   if (t_s) {
     cursor_->point1->setCoords(*t_s, 0);
     cursor_->point2->setCoords(*t_s, 1);
   }
-  requestReplot();
+  // Only the cursor's buffer (a full replot when the others are invalid, e.g. not plotted yet).
+  cursorLayer_->replot();
 }
 
 void ScoresPlot::clear() {

@@ -7,6 +7,7 @@
 class QCustomPlot;
 class QCPGraph;
 class QCPItemStraightLine;
+class QCPLayer;
 
 namespace eiha::widgets {
 
@@ -24,8 +25,10 @@ class ScoresPlot : public QWidget {
   void addSample(double t_s, double attention, double hide, double drum, double reward);
   /// The visible time range in seconds.
   void setTimeWindow(double start_s, double end_s);
-  /// A vertical cursor (explore mode), or nullopt for none.
+  /// A vertical cursor (explore mode), or nullopt for none. Moving it redraws only
+  /// the cursor's own layer, not the graphs.
   void setCursor(std::optional<double> t_s);
+  std::optional<double> cursor() const { return cursor_s_; }
   void clear();
   /// Number of samples held by each of the four graphs.
   int sampleCount() const;
@@ -44,6 +47,8 @@ class ScoresPlot : public QWidget {
   QCPGraph* drum_;
   QCPGraph* reward_;
   QCPItemStraightLine* cursor_;
+  QCPLayer* cursorLayer_;
+  std::optional<double> cursor_s_;
   double maxReward_ = 1.0;
 };
 

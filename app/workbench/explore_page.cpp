@@ -81,7 +81,8 @@ ExplorePage::ExplorePage(QWidget* parent) : QWidget(parent) {
   slider_->setObjectName(QStringLiteral("timeSlider"));
   slider_->setEnabled(false);
   timeLabel_ = new QLabel(QStringLiteral("0.0 s"), right);
-  timeLabel_->setMinimumWidth(110);
+  // A fixed size: a new text on every slider position must not re-lay the window out.
+  timeLabel_->setFixedSize(110, timeLabel_->sizeHint().height());
   sliderRow->addWidget(new QLabel(tr("Time"), right));
   sliderRow->addWidget(slider_, 1);
   sliderRow->addWidget(timeLabel_);
@@ -244,6 +245,7 @@ int64_t ExplorePage::shownStep() const {
 
 void ExplorePage::setTime(double t_s) {
   time_s_ = t_s;
+  ++positionsShown_;
   timeLabel_->setText(QStringLiteral("%1 s").arg(t_s, 0, 'f', 1));
   if (!data_ || data_->frames.empty()) return;
   const auto t_ms = static_cast<int64_t>(std::llround(t_s * 1000));

@@ -58,6 +58,9 @@ class ExplorePage : public QWidget {
   std::optional<size_t> displayedVideoFrame() const { return displayedVideoFrame_; }
   /// Step of the recorded frame shown.
   int64_t shownStep() const;
+  /// How many times a time was shown (setTime) since construction: while the slider
+  /// moves, at most one per kScrubInterval_ms however often it moves.
+  int64_t positionsShown() const { return positionsShown_; }
 
   widgets::RobotCameraView* camera() const { return camera_; }
   widgets::ScoresPlot* scores() const { return scores_; }
@@ -98,6 +101,7 @@ class ExplorePage : public QWidget {
   std::optional<size_t> displayedVideoFrame_;
   std::optional<size_t> requestedVideoFrame_;
   double time_s_ = 0.0;
+  int64_t positionsShown_ = 0;
   int loadGeneration_ = 0;
   QTimer scrubTimer_;               // single shot: the interval after a position was shown
   std::optional<int> pendingStep_;  // the slider's latest step not shown yet

@@ -85,6 +85,35 @@ TEST(ExperienceMapView, TooltipNamesIdValueMassAndActions) {
   EXPECT_TRUE(map.tooltipText(99).isEmpty());
 }
 
+TEST(ExperienceMapView, NewValuesShowWhetherOrNotTheirColourStepChanges) {
+  ExperienceMapView map;
+  map.resize(400, 400);
+  map.setActionNames(actionNames());
+  map.setValueRange(0.0, 2.0);
+  map.setPoints({point(1, 0, 0, 0.0, 0, 1), point(2, 1, 0, 2.0, 1, 1)});
+  const QPoint p1 = map.widgetPosition(*map.find(1)).toPoint();
+  QImage shot = map.grab().toImage();
+  // Value 0: the first of 32 steps, drawn in the colour of its centre (0.5 / 32 of the range).
+  EXPECT_TRUE(near(shot.pixelColor(p1), ActionPalette::valueColour(0.5 / 32 * 2, 0, 2), 3));
+  // Value 0.03 stays in step 0 (0.03 / 2 * 32 = 0.48): drawn alike, but the point holds the new value.
+  map.setPoints({point(1, 0, 0, 0.03, 0, 1), point(2, 1, 0, 2.0, 1, 1)});
+  EXPECT_DOUBLE_EQ(map.find(1)->value, 0.03);
+  EXPECT_TRUE(map.tooltipText(1).contains(QStringLiteral("value 0.030"))) << map.tooltipText(1).toStdString();
+  shot = map.grab().toImage();
+  EXPECT_TRUE(near(shot.pixelColor(p1), ActionPalette::valueColour(0.5 / 32 * 2, 0, 2), 3));
+  // Value 1.0: step 16, centre 16.5 / 32 of the range.
+  map.setPoints({point(1, 0, 0, 1.0, 0, 1), point(2, 1, 0, 2.0, 1, 1)});
+  shot = map.grab().toImage();
+  EXPECT_TRUE(near(shot.pixelColor(p1), ActionPalette::valueColour(16.5 / 32 * 2, 0, 2), 3))
+      << shot.pixelColor(p1).name().toStdString();
+  // Mass 1 -> 12: the dot grows from 4 to 8 px across, so 3 px right of its centre turns coloured.
+  const QColor background = shot.pixelColor(p1 + QPoint(3, 0));
+  map.setPoints({point(1, 0, 0, 1.0, 0, 12), point(2, 1, 0, 2.0, 1, 1)});
+  shot = map.grab().toImage();
+  EXPECT_NE(shot.pixelColor(p1 + QPoint(3, 0)), background);
+  EXPECT_TRUE(near(shot.pixelColor(p1 + QPoint(3, 0)), ActionPalette::valueColour(16.5 / 32 * 2, 0, 2), 40));
+}
+
 TEST(ExperienceMapView, PointsDoNotJumpWhenOneIsAddedInside) {
   ExperienceMapView map;
   map.resize(400, 400);

@@ -7,6 +7,8 @@
 #include <qcustomplot.h>
 #include <QImage>
 #include <QLabel>
+#include <QPaintEvent>
+#include <QRegion>
 #include <QSignalSpy>
 #include <QTest>
 #include <QToolButton>
@@ -77,6 +79,27 @@ TEST(RobotCameraView, GridInsetShowsTheCellIntensities) {
   EXPECT_EQ(qGray(shot.pixel(71, 469)), 0);
   view.setGridCells({1.0, 2.0});  // wrong size: cleared
   EXPECT_TRUE(view.gridCells().empty());
+}
+
+TEST(RobotCameraView, EveryNewImageIsShownAndAnOverlayChangeKeepsIt) {
+  RobotCameraView view;
+  view.resize(640, 480);
+  view.setGridVisible(false);
+  QImage image(320, 240, QImage::Format_RGB32);
+  image.fill(Qt::black);
+  view.setImage(image);
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(Qt::black));
+  image.fill(QColor(10, 200, 30));  // the same object, new pixels
+  view.setImage(image);
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(10, 200, 30));
+  QImage white(320, 240, QImage::Format_RGB32);
+  white.fill(Qt::white);
+  view.setImage(white);
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(Qt::white));
+  view.setGridCells(std::vector<double>(64, 0.0));  // an overlay change only
+  view.setGridVisible(true);
+  // (300, 200) is between the grid lines (every 80 px) and away from the inset.
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(Qt::white));
 }
 
 TEST(SceneView, AttentionHighlightsTheRobotFace) {
@@ -164,6 +187,76 @@ TEST(ActionTimeline, BlocksTurnsAndMarkers) {
   EXPECT_TRUE(near(shot.pixelColor(56 + 200, 10), ActionPalette::actionColour(9), 10));
   // Learned marker line at 8 s (x = 376) on the turn lane.
   EXPECT_TRUE(near(shot.pixelColor(376, 70), ActionPalette::behaviourColour(1).darker(130), 20));
+}
+
+TEST(ScoresPlot, MovingTheCursorRedrawsOnlyItsLayer) {
+  ScoresPlot plot;
+  plot.resize(600, 300);
+  for (int i = 0; i <= 100; ++i) plot.addSample(i * 0.1, 0, 0.5, 0.0, 1.0);
+  plot.setTimeWindow(0.0, 10.0);
+  QCoreApplication::processEvents();  // the queued replot
+  QSignalSpy replots(plot.plot(), &QCustomPlot::beforeReplot);
+  plot.setCursor(2.0);
+  plot.setCursor(7.0);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(replots.count(), 0);
+  ASSERT_TRUE(plot.cursor().has_value());
+  EXPECT_DOUBLE_EQ(*plot.cursor(), 7.0);
+  const QImage shot = plot.grab().toImage();
+  const auto x = [&](double t_s) { return static_cast<int>(std::lround(plot.plot()->xAxis->coordToPixel(t_s))); };
+  const auto y = [&](double value) { return static_cast<int>(std::lround(plot.plot()->yAxis->coordToPixel(value))); };
+  // A colour within 2 px of (px, py) along x (vertical lines) or y (horizontal lines), antialiasing aside.
+  const auto around = [](const QImage& image, int px, int py, bool alongX, const QColor& colour) {
+    for (int d = -2; d <= 2; ++d)
+      if (near(image.pixelColor(alongX ? px + d : px, alongX ? py : py + d), colour, 30)) return true;
+    return false;
+  };
+  const QColor red(0xe0, 0x30, 0x30);
+  EXPECT_TRUE(around(shot, x(7.0), y(0.75), true, red));
+  EXPECT_FALSE(around(shot, x(2.0), y(0.75), true, red));
+  // The graphs are still there: the hide score at 0.5.
+  EXPECT_TRUE(around(shot, x(8.5), y(0.5), false, ActionPalette::behaviourColour(0)));
+  plot.setCursor(std::nullopt);
+  EXPECT_FALSE(around(plot.grab().toImage(), x(7.0), y(0.75), true, red));
+}
+
+/// The union of the regions a widget was asked to paint.
+struct PaintedRegion : QObject {
+  QRegion region;
+  bool eventFilter(QObject*, QEvent* event) override {
+    if (event->type() == QEvent::Paint) region += static_cast<QPaintEvent*>(event)->region();
+    return false;
+  }
+};
+
+TEST(ActionTimeline, MovingTheCursorRepaintsOnlyTheStripsUnderIt) {
+  ActionTimeline timeline;
+  timeline.resize(462, 100);
+  timeline.setTimeWindow(0.0, 10.0);
+  timeline.setBlocks({{0.0, 10.0, 0, QStringLiteral("home")}});
+  timeline.setCursor(2.0);
+  timeline.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&timeline));
+  QCoreApplication::processEvents();
+  PaintedRegion painted;
+  timeline.installEventFilter(&painted);
+  timeline.setCursor(5.0);
+  QCoreApplication::processEvents();
+  timeline.removeEventFilter(&painted);
+  // Plot x 56..456 (40 px/s): the cursor leaves x = 136 and reaches x = 256.
+  EXPECT_TRUE(painted.region.contains(QPoint(136, 30)));
+  EXPECT_TRUE(painted.region.contains(QPoint(256, 30)));
+  EXPECT_FALSE(painted.region.contains(QPoint(200, 30)));
+  EXPECT_LE(painted.region.boundingRect().width(), 256 - 136 + 8);
+  const QColor red(0xe0, 0x30, 0x30);
+  QImage shot = render(timeline);
+  EXPECT_TRUE(near(shot.pixelColor(256, 30), red, 10)) << shot.pixelColor(256, 30).name().toStdString();
+  EXPECT_TRUE(near(shot.pixelColor(136, 30), ActionPalette::actionColour(0), 10));
+  // New blocks are drawn (the cached image is redrawn), the cursor stays.
+  timeline.setBlocks({{0.0, 10.0, 9, QStringLiteral("drum-hit")}});
+  shot = render(timeline);
+  EXPECT_TRUE(near(shot.pixelColor(136, 30), ActionPalette::actionColour(9), 10));
+  EXPECT_TRUE(near(shot.pixelColor(256, 30), red, 10));
 }
 
 TEST(RobotPoseView, HandsFollowTheArmJoints) {
