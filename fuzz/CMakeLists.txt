@@ -24,10 +24,12 @@ if(TARGET msgpack-cxx)
 endif()
 target_compile_definitions(eiha_fuzz_devices PRIVATE MSGPACK_NO_BOOST EIHA_HAAR_DIR="/usr/share/opencv4/haarcascades")
 
-# Session importers (ELAN .eaf, trial CSV, Pupil Player gaze CSV) and the store they insert into.
+# Session importers (ELAN .eaf, BORIS, trial and coded-event CSV, Pupil Player gaze CSV)
+# and the store they insert into.
 set(session_sources)
-foreach(name eaf_file trial_csv pupil_gaze_import csv_table database schema_manager annotation_dao event_dao
-             experience_dao frame_dao media_dao sensor_dao sql_util trial_dao records recorder_lock logging)
+foreach(name eaf_file boris_import trial_csv pupil_gaze_import annotation_import csv_table database schema_manager
+             annotation_dao coding_dao event_dao experience_dao frame_dao media_dao sensor_dao sql_util trial_dao
+             trial_tracks records recorder_lock logging)
   list(APPEND session_sources ${src}/sessions/${name}.cpp)
 endforeach()
 add_library(eiha_fuzz_sessions STATIC ${session_sources})
@@ -43,7 +45,7 @@ file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source IN LISTS fuzz_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  if(name MATCHES "^fuzz_(eaf|sessions_csv)$")
+  if(name MATCHES "^fuzz_(eaf|boris|coding_csv|sessions_csv)$")
     target_link_libraries(${name} PRIVATE eiha_fuzz_sessions)
   elseif(name STREQUAL "fuzz_preset_json")
     target_link_libraries(${name} PRIVATE eiha_fuzz_runtime)

@@ -1,24 +1,24 @@
-// Fuzz target: an ELAN .eaf file through EafFile::parse and, when it parses,
-// EafFile::importInto a real study database. Both must refuse a malformed file
-// with std::runtime_error; an import must insert exactly what parse returned.
+// Fuzz target: an ELAN .eaf file through EafFile::parse and EafFile::importInto
+// a real study database; then the same file again and with replace
+// (fuzz::checkAnnotationImport has every check).
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
-#include "fuzz/fuzz_study.h"
-#include "sessions/annotation_dao.h"
+#include "fuzz/fuzz_import_checks.h"
 #include "sessions/eaf_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace eiha;
   static fuzz::FuzzStudy study;
   const std::string path = fuzz::writeInput(data, size, "coded.eaf");
-  size_t parsed = 0;
+  std::optional<size_t> parsed;
   if (!fuzz::refusedOrParsed([&] { parsed = sessions::EafFile::parse(path).size(); })) return 0;
-  int64_t imported = -1;
-  fuzz::refusedOrParsed([&] { imported = sessions::EafFile(study.db()).importInto(study.trial(), path); });
-  const size_t stored = sessions::AnnotationDao(study.db().connection()).annotations(study.trial()).size();
-  if (imported >= 0 && (static_cast<size_t>(imported) != parsed || stored != parsed)) __builtin_trap();
-  if (imported < 0 && stored != 0) __builtin_trap();  // a refused import left rows behind
-  study.clear();
+  fuzz::checkAnnotationImport(
+      study, path,
+      [&](const sessions::ImportOptions& options) {
+        return sessions::EafFile(study.db()).importInto(study.trial(), path, options);
+      },
+      parsed);
   return 0;
 }

@@ -11,7 +11,8 @@
 namespace eiha::fuzz {
 
 /// A real study database (SQLite file in the scratch folder) with one trial;
-/// clear() removes what an import inserted so the file stays small.
+/// clear() removes what an import inserted (and the record of the import, so the
+/// next input is not refused as a duplicate) so the file stays small.
 class FuzzStudy {
  public:
   FuzzStudy() {
@@ -23,7 +24,7 @@ class FuzzStudy {
   int64_t trial() const { return trial_; }
   void clear() {
     QSqlQuery query(db_.connection());
-    for (const char* table : {"annotation", "event"}) {
+    for (const char* table : {"annotation", "annotation_import", "event"}) {
       if (!query.exec(QStringLiteral("DELETE FROM %1 WHERE trial_id = %2").arg(table).arg(trial_))) __builtin_trap();
     }
   }

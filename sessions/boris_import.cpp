@@ -69,6 +69,12 @@ std::vector<AnnotationRow> BorisImport::parse(const std::string& path, const std
     const auto key = std::make_pair(subject, code);
     auto started = open.find(key);
     if (!known->second && started != open.end()) {
+      const AnnotationRow& start = rows[started->second];
+      if (t_ms < start.start_ms)
+        throw ImportError(path, 0,
+                          where + std::to_string(i) + ": state event '" + code + "' of '" + subject + "' stopped at " +
+                              std::to_string(t_ms / 1000.0) + " s, before its start at " +
+                              std::to_string(start.start_ms / 1000.0) + " s (events must be in time order)");
       rows[started->second].end_ms = t_ms;
       open.erase(started);
       continue;
