@@ -47,23 +47,40 @@ void ExperienceMapView::setPoints(std::vector<MapPoint> points) {
   }
   const QRectF before = bounds_;
   updateBounds();
-  if (!drawnAlike || bounds_ != before) cacheValid_ = false;
+  if (drawnAlike && bounds_ == before) return;  // nothing on screen changes
+  cacheValid_ = false;
   update();
+}
+
+QRect ExperienceMapView::highlightRect() const {
+  QRectF box;
+  const auto add = [&](std::optional<int64_t> id) {
+    if (const MapPoint* p = id ? find(*id) : nullptr)
+      box |= QRectF(widgetPosition(*p) - QPointF(12, 12), QSizeF(24, 24));  // the widest mark: the 9 px ring, 4 px pen
+  };
+  add(current_);
+  for (int64_t id : neighbours_) add(id);
+  add(selected_);
+  add(hovered_);
+  return box.toAlignedRect();
 }
 
 void ExperienceMapView::setCurrent(std::optional<int64_t> id) {
+  const QRect before = highlightRect();
   current_ = id;
-  update();
+  update(before | highlightRect());
 }
 
 void ExperienceMapView::setNeighbours(std::vector<int64_t> ids) {
+  const QRect before = highlightRect();
   neighbours_ = std::move(ids);
-  update();
+  update(before | highlightRect());
 }
 
 void ExperienceMapView::setSelected(std::optional<int64_t> id) {
+  const QRect before = highlightRect();
   selected_ = id;
-  update();
+  update(before | highlightRect());
 }
 
 void ExperienceMapView::setActionNames(const QStringList& names) {

@@ -33,8 +33,9 @@ struct MapPoint {
 /// Built for 10k+ points: the dots are rendered once into a cached image
 /// (one pre-rendered dot sprite per colour and size, blitted per point) whenever the
 /// data, colours or size change (new points drawn exactly as the old ones, e.g.
-/// a value change within a colour step, keep it); paintEvent blits it and draws
-/// only the highlights. The data-to-screen mapping only grows (and shrinks when the
+/// a value change within a colour step, keep it and repaint nothing); paintEvent
+/// blits it and draws only the highlights, and a new current experience,
+/// neighbours or selection repaints only the box around the old and new marks. The data-to-screen mapping only grows (and shrinks when the
 /// data occupy a small part of it), so points do not jump when the set
 /// changes. Hover uses a screen-space grid hash. GUI thread only.
 ///
@@ -105,6 +106,9 @@ class ExperienceMapView : public QWidget {
 
  private:
   void updateBounds();
+  /// Where the current experience, its neighbours (with their links), the selection and
+  /// the hovered point are marked: what a change of them repaints (widget coordinates).
+  QRect highlightRect() const;
   QRectF plotRect() const;
   QColor colourOf(const MapPoint& point) const;
   /// The dot's colour group (value quantised, or dominant action + 1) and size group (by mass).

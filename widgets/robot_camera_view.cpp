@@ -1,5 +1,6 @@
 #include "widgets/robot_camera_view.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QToolButton>
 
@@ -29,14 +30,33 @@ void RobotCameraView::setFaceBox(std::optional<QRectF> box) {
 }
 
 void RobotCameraView::setFaceDetected(std::optional<bool> detected) {
+  if (detected == faceDetected_) return;
   faceDetected_ = detected;
-  update();
+  // Only the line of text at the frame's top left (explore scrubbing sets it on every position).
+  const QRectF frame = shownFrame();
+  QFont bold = font();
+  bold.setBold(true);
+  update(QRectF(frame.left(), frame.top(), frame.width(), QFontMetricsF(bold).height() + 8).toAlignedRect());
 }
 
 void RobotCameraView::setGridCells(std::vector<double> intensities) {
   if (intensities.size() != static_cast<size_t>(kGrid * kGrid)) intensities.clear();
+  if (intensities == gridCells_) return;
+  const bool hadInset = !gridCells_.empty();
   gridCells_ = std::move(intensities);
-  update();
+  if (!gridVisible_ || (!hadInset && gridCells_.empty())) return;
+  update(insetRect().adjusted(-2, -2, 2, 2).toAlignedRect());  // only the inset
+}
+
+QRectF RobotCameraView::shownFrame() const {
+  return ImageView::imageToWidget().mapRect(
+      QRectF(QPointF(0, 0), QSizeF(hasImage() ? image().size() : QSize(320, 240))));
+}
+
+QRectF RobotCameraView::insetRect() const {
+  const QRectF frame = shownFrame();
+  const double cell = std::clamp(frame.width() / 40.0, 4.0, 10.0);
+  return QRectF(frame.left() + 6, frame.bottom() - kGrid * cell - 6, kGrid * cell, kGrid * cell);
 }
 
 void RobotCameraView::setGridVisible(bool visible) {
@@ -54,8 +74,7 @@ void RobotCameraView::resizeEvent(QResizeEvent* event) {
 }
 
 void RobotCameraView::paintOverlay(QPainter& painter, const QTransform& imageToWidget) {
-  const QRectF frame =
-      imageToWidget.mapRect(QRectF(QPointF(0, 0), QSizeF(hasImage() ? image().size() : QSize(320, 240))));
+  const QRectF frame = shownFrame();  // imageToWidget's image rectangle
   if (gridVisible_) {
     painter.setPen(QPen(QColor(255, 255, 255, 90), 1.0));
     for (int i = 1; i < kGrid; ++i) {
@@ -66,8 +85,9 @@ void RobotCameraView::paintOverlay(QPainter& painter, const QTransform& imageToW
     }
     if (!gridCells_.empty()) {
       // Inset mosaic: what the engine's image_00..image_63 variables hold.
-      const double cell = std::clamp(frame.width() / 40.0, 4.0, 10.0);
-      const QPointF origin(frame.left() + 6, frame.bottom() - kGrid * cell - 6);
+      const QRectF inset = insetRect();
+      const double cell = inset.width() / kGrid;
+      const QPointF origin = inset.topLeft();
       painter.setPen(Qt::NoPen);
       for (int row = 0; row < kGrid; ++row)
         for (int column = 0; column < kGrid; ++column) {

@@ -11,8 +11,9 @@ namespace eiha::widgets {
 
 /// The robot's eye camera: the image, the face box the detector found, and
 /// (toggleable) the 8 x 8 sensor grid the engine sees, drawn as grid lines
-/// over the image plus the 64 cell intensities as an inset mosaic.
-/// GUI thread only.
+/// over the image plus the 64 cell intensities as an inset mosaic. New cell
+/// intensities or a new recorded face_detected repaint only the inset or the
+/// line of text they change. GUI thread only.
 class RobotCameraView : public ImageView {
   Q_OBJECT
  public:
@@ -44,6 +45,10 @@ class RobotCameraView : public ImageView {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  /// The image's place in the widget (the nominal 320 x 240 before the first image).
+  QRectF shownFrame() const;
+  /// The 8 x 8 inset mosaic's place (bottom left of the frame).
+  QRectF insetRect() const;
   std::optional<QRectF> faceBox_;
   std::optional<bool> faceDetected_;
   std::vector<double> gridCells_;

@@ -8,6 +8,7 @@
 #include <QSortFilterProxyModel>
 #include <QTest>
 
+#include "tests/widgets/support_painted_region.h"
 #include "widgets/action_palette.h"
 #include "widgets/experience_map_view.h"
 #include "widgets/experience_table_model.h"
@@ -112,6 +113,30 @@ TEST(ExperienceMapView, NewValuesShowWhetherOrNotTheirColourStepChanges) {
   shot = map.grab().toImage();
   EXPECT_NE(shot.pixelColor(p1 + QPoint(3, 0)), background);
   EXPECT_TRUE(near(shot.pixelColor(p1 + QPoint(3, 0)), ActionPalette::valueColour(16.5 / 32 * 2, 0, 2), 40));
+}
+
+TEST(ExperienceMapView, ANewCurrentExperienceRepaintsOnlyAroundTheMarks) {
+  ExperienceMapView map;
+  map.resize(400, 400);
+  map.setPoints({point(1, 0, 0, 0.0, 0, 1), point(2, 1, 0, 2.0, 1, 1), point(3, 0, 1, 1.0, 9, 1)});
+  map.setCurrent(1);
+  map.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&map));
+  QCoreApplication::processEvents();
+  eiha::testing::PaintedRegion painted;
+  map.installEventFilter(&painted);
+  map.setCurrent(2);
+  map.setPoints({point(1, 0, 0, 0.0, 0, 1), point(2, 1, 0, 2.0, 1, 1), point(3, 0, 1, 1.0, 9, 1)});  // alike: nothing
+  QCoreApplication::processEvents();
+  map.removeEventFilter(&painted);
+  // Points 1 and 2 lie on one row (y 357.5, x 34.5 and 365.5, see PointsAreDrawnAndFoundWhereTheyAre):
+  // 12 px around each mark, nothing near point 3 (x 34.5, y 26.5).
+  const QPoint p1 = map.widgetPosition(*map.find(1)).toPoint(), p2 = map.widgetPosition(*map.find(2)).toPoint();
+  EXPECT_TRUE(painted.region.contains(p1));
+  EXPECT_TRUE(painted.region.contains(p2));
+  EXPECT_FALSE(painted.region.contains(map.widgetPosition(*map.find(3)).toPoint()));
+  EXPECT_LE(painted.region.boundingRect().height(), 26);
+  EXPECT_EQ(map.current(), std::optional<int64_t>(2));
 }
 
 TEST(ExperienceMapView, PointsDoNotJumpWhenOneIsAddedInside) {

@@ -7,12 +7,11 @@
 #include <qcustomplot.h>
 #include <QImage>
 #include <QLabel>
-#include <QPaintEvent>
-#include <QRegion>
 #include <QSignalSpy>
 #include <QTest>
 #include <QToolButton>
 
+#include "tests/widgets/support_painted_region.h"
 #include "widgets/action_palette.h"
 #include "widgets/action_timeline.h"
 #include "widgets/device_status_strip.h"
@@ -25,6 +24,7 @@
 namespace {
 
 using namespace eiha::widgets;
+using eiha::testing::PaintedRegion;
 
 // True when two colours differ by at most `tolerance` per channel.
 bool near(QColor a, QColor b, int tolerance = 40) {
@@ -100,6 +100,31 @@ TEST(RobotCameraView, EveryNewImageIsShownAndAnOverlayChangeKeepsIt) {
   view.setGridVisible(true);
   // (300, 200) is between the grid lines (every 80 px) and away from the inset.
   EXPECT_EQ(render(view).pixelColor(300, 200), QColor(Qt::white));
+}
+
+TEST(RobotCameraView, NewCellsRepaintOnlyTheInset) {
+  RobotCameraView view;
+  view.resize(640, 480);
+  QImage black(320, 240, QImage::Format_RGB32);
+  black.fill(Qt::black);
+  view.setImage(black);
+  view.setGridCells(std::vector<double>(64, 0.0));
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  QCoreApplication::processEvents();
+  PaintedRegion painted;
+  view.installEventFilter(&painted);
+  std::vector<double> cells(64, 0.0);
+  cells[63] = 255.0;
+  view.setGridCells(cells);
+  QCoreApplication::processEvents();
+  view.removeEventFilter(&painted);
+  // The inset spans x 6..86, y 394..474 (GridInsetShowsTheCellIntensities); 2 px of margin.
+  EXPECT_TRUE(painted.region.contains(QPoint(81, 469)));
+  EXPECT_FALSE(painted.region.contains(QPoint(300, 200)));
+  EXPECT_LE(painted.region.boundingRect().width(), 84);
+  EXPECT_LE(painted.region.boundingRect().height(), 84);
+  EXPECT_EQ(qGray(render(view).pixel(81, 469)), 255);
 }
 
 TEST(SceneView, AttentionHighlightsTheRobotFace) {
@@ -219,15 +244,6 @@ TEST(ScoresPlot, MovingTheCursorRedrawsOnlyItsLayer) {
   plot.setCursor(std::nullopt);
   EXPECT_FALSE(around(plot.grab().toImage(), x(7.0), y(0.75), true, red));
 }
-
-/// The union of the regions a widget was asked to paint.
-struct PaintedRegion : QObject {
-  QRegion region;
-  bool eventFilter(QObject*, QEvent* event) override {
-    if (event->type() == QEvent::Paint) region += static_cast<QPaintEvent*>(event)->region();
-    return false;
-  }
-};
 
 TEST(ActionTimeline, MovingTheCursorRepaintsOnlyTheStripsUnderIt) {
   ActionTimeline timeline;
