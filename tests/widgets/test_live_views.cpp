@@ -34,12 +34,17 @@ bool near(QColor a, QColor b, int tolerance = 40) {
 
 QImage render(QWidget& widget) { return widget.grab().toImage(); }
 
-TEST(RobotCameraView, FaceBoxAndGridOverlayLandOnTheImage) {
-  RobotCameraView view;
+/// A black 320 x 240 image in a 640 x 480 view (scale 2, no letterbox).
+void showBlackImage(RobotCameraView& view) {
   view.resize(640, 480);
   QImage black(320, 240, QImage::Format_RGB32);
   black.fill(Qt::black);
   view.setImage(black);
+}
+
+TEST(RobotCameraView, FaceBoxAndGridOverlayLandOnTheImage) {
+  RobotCameraView view;
+  showBlackImage(view);
   view.setGridVisible(true);
   // A 320x240 image in a 640x480 widget: scale 2, no letterbox.
   const QTransform t = view.imageToWidget();
@@ -64,10 +69,7 @@ TEST(RobotCameraView, FaceBoxAndGridOverlayLandOnTheImage) {
 
 TEST(RobotCameraView, GridInsetShowsTheCellIntensities) {
   RobotCameraView view;
-  view.resize(640, 480);
-  QImage black(320, 240, QImage::Format_RGB32);
-  black.fill(Qt::black);
-  view.setImage(black);
+  showBlackImage(view);
   std::vector<double> cells(64, 0.0);
   cells[63] = 255.0;  // bottom-right cell white
   view.setGridCells(cells);
@@ -104,10 +106,7 @@ TEST(RobotCameraView, EveryNewImageIsShownAndAnOverlayChangeKeepsIt) {
 
 TEST(RobotCameraView, NewCellsRepaintOnlyTheInset) {
   RobotCameraView view;
-  view.resize(640, 480);
-  QImage black(320, 240, QImage::Format_RGB32);
-  black.fill(Qt::black);
-  view.setImage(black);
+  showBlackImage(view);
   view.setGridCells(std::vector<double>(64, 0.0));
   view.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
