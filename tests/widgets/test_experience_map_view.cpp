@@ -8,6 +8,7 @@
 #include <QSortFilterProxyModel>
 #include <QTest>
 
+#include "tests/widgets/support_painted_region.h"
 #include "widgets/action_palette.h"
 #include "widgets/experience_map_view.h"
 #include "widgets/experience_table_model.h"
@@ -83,6 +84,59 @@ TEST(ExperienceMapView, TooltipNamesIdValueMassAndActions) {
   EXPECT_TRUE(text.contains(QStringLiteral("home: 1")));
   EXPECT_FALSE(text.contains(QStringLiteral("drum-hit")));
   EXPECT_TRUE(map.tooltipText(99).isEmpty());
+}
+
+TEST(ExperienceMapView, NewValuesShowWhetherOrNotTheirColourStepChanges) {
+  ExperienceMapView map;
+  map.resize(400, 400);
+  map.setActionNames(actionNames());
+  map.setValueRange(0.0, 2.0);
+  map.setPoints({point(1, 0, 0, 0.0, 0, 1), point(2, 1, 0, 2.0, 1, 1)});
+  const QPoint p1 = map.widgetPosition(*map.find(1)).toPoint();
+  QImage shot = map.grab().toImage();
+  // Value 0: the first of 32 steps, drawn in the colour of its centre (0.5 / 32 of the range).
+  EXPECT_TRUE(near(shot.pixelColor(p1), ActionPalette::valueColour(0.5 / 32 * 2, 0, 2), 3));
+  // Value 0.03 stays in step 0 (0.03 / 2 * 32 = 0.48): drawn alike, but the point holds the new value.
+  map.setPoints({point(1, 0, 0, 0.03, 0, 1), point(2, 1, 0, 2.0, 1, 1)});
+  EXPECT_DOUBLE_EQ(map.find(1)->value, 0.03);
+  EXPECT_TRUE(map.tooltipText(1).contains(QStringLiteral("value 0.030"))) << map.tooltipText(1).toStdString();
+  shot = map.grab().toImage();
+  EXPECT_TRUE(near(shot.pixelColor(p1), ActionPalette::valueColour(0.5 / 32 * 2, 0, 2), 3));
+  // Value 1.0: step 16, centre 16.5 / 32 of the range.
+  map.setPoints({point(1, 0, 0, 1.0, 0, 1), point(2, 1, 0, 2.0, 1, 1)});
+  shot = map.grab().toImage();
+  EXPECT_TRUE(near(shot.pixelColor(p1), ActionPalette::valueColour(16.5 / 32 * 2, 0, 2), 3))
+      << shot.pixelColor(p1).name().toStdString();
+  // Mass 1 -> 12: the dot grows from 4 to 8 px across, so 3 px right of its centre turns coloured.
+  const QColor background = shot.pixelColor(p1 + QPoint(3, 0));
+  map.setPoints({point(1, 0, 0, 1.0, 0, 12), point(2, 1, 0, 2.0, 1, 1)});
+  shot = map.grab().toImage();
+  EXPECT_NE(shot.pixelColor(p1 + QPoint(3, 0)), background);
+  EXPECT_TRUE(near(shot.pixelColor(p1 + QPoint(3, 0)), ActionPalette::valueColour(16.5 / 32 * 2, 0, 2), 40));
+}
+
+TEST(ExperienceMapView, ANewCurrentExperienceRepaintsOnlyAroundTheMarks) {
+  ExperienceMapView map;
+  map.resize(400, 400);
+  map.setPoints({point(1, 0, 0, 0.0, 0, 1), point(2, 1, 0, 2.0, 1, 1), point(3, 0, 1, 1.0, 9, 1)});
+  map.setCurrent(1);
+  map.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&map));
+  QCoreApplication::processEvents();
+  eiha::testing::PaintedRegion painted;
+  map.installEventFilter(&painted);
+  map.setCurrent(2);
+  map.setPoints({point(1, 0, 0, 0.0, 0, 1), point(2, 1, 0, 2.0, 1, 1), point(3, 0, 1, 1.0, 9, 1)});  // alike: nothing
+  QCoreApplication::processEvents();
+  map.removeEventFilter(&painted);
+  // Points 1 and 2 lie on one row (y 357.5, x 34.5 and 365.5, see PointsAreDrawnAndFoundWhereTheyAre):
+  // 12 px around each mark, nothing near point 3 (x 34.5, y 26.5).
+  const QPoint p1 = map.widgetPosition(*map.find(1)).toPoint(), p2 = map.widgetPosition(*map.find(2)).toPoint();
+  EXPECT_TRUE(painted.region.contains(p1));
+  EXPECT_TRUE(painted.region.contains(p2));
+  EXPECT_FALSE(painted.region.contains(map.widgetPosition(*map.find(3)).toPoint()));
+  EXPECT_LE(painted.region.boundingRect().height(), 26);
+  EXPECT_EQ(map.current(), std::optional<int64_t>(2));
 }
 
 TEST(ExperienceMapView, PointsDoNotJumpWhenOneIsAddedInside) {

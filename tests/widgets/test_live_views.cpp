@@ -11,6 +11,7 @@
 #include <QTest>
 #include <QToolButton>
 
+#include "tests/widgets/support_painted_region.h"
 #include "widgets/action_palette.h"
 #include "widgets/action_timeline.h"
 #include "widgets/device_status_strip.h"
@@ -23,6 +24,7 @@
 namespace {
 
 using namespace eiha::widgets;
+using eiha::testing::PaintedRegion;
 
 // True when two colours differ by at most `tolerance` per channel.
 bool near(QColor a, QColor b, int tolerance = 40) {
@@ -32,12 +34,17 @@ bool near(QColor a, QColor b, int tolerance = 40) {
 
 QImage render(QWidget& widget) { return widget.grab().toImage(); }
 
-TEST(RobotCameraView, FaceBoxAndGridOverlayLandOnTheImage) {
-  RobotCameraView view;
+/// A black 320 x 240 image in a 640 x 480 view (scale 2, no letterbox).
+void showBlackImage(RobotCameraView& view) {
   view.resize(640, 480);
   QImage black(320, 240, QImage::Format_RGB32);
   black.fill(Qt::black);
   view.setImage(black);
+}
+
+TEST(RobotCameraView, FaceBoxAndGridOverlayLandOnTheImage) {
+  RobotCameraView view;
+  showBlackImage(view);
   view.setGridVisible(true);
   // A 320x240 image in a 640x480 widget: scale 2, no letterbox.
   const QTransform t = view.imageToWidget();
@@ -62,10 +69,7 @@ TEST(RobotCameraView, FaceBoxAndGridOverlayLandOnTheImage) {
 
 TEST(RobotCameraView, GridInsetShowsTheCellIntensities) {
   RobotCameraView view;
-  view.resize(640, 480);
-  QImage black(320, 240, QImage::Format_RGB32);
-  black.fill(Qt::black);
-  view.setImage(black);
+  showBlackImage(view);
   std::vector<double> cells(64, 0.0);
   cells[63] = 255.0;  // bottom-right cell white
   view.setGridCells(cells);
@@ -77,6 +81,49 @@ TEST(RobotCameraView, GridInsetShowsTheCellIntensities) {
   EXPECT_EQ(qGray(shot.pixel(71, 469)), 0);
   view.setGridCells({1.0, 2.0});  // wrong size: cleared
   EXPECT_TRUE(view.gridCells().empty());
+}
+
+TEST(RobotCameraView, EveryNewImageIsShownAndAnOverlayChangeKeepsIt) {
+  RobotCameraView view;
+  view.resize(640, 480);
+  view.setGridVisible(false);
+  QImage image(320, 240, QImage::Format_RGB32);
+  image.fill(Qt::black);
+  view.setImage(image);
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(Qt::black));
+  image.fill(QColor(10, 200, 30));  // the same object, new pixels
+  view.setImage(image);
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(10, 200, 30));
+  QImage white(320, 240, QImage::Format_RGB32);
+  white.fill(Qt::white);
+  view.setImage(white);
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(Qt::white));
+  view.setGridCells(std::vector<double>(64, 0.0));  // an overlay change only
+  view.setGridVisible(true);
+  // (300, 200) is between the grid lines (every 80 px) and away from the inset.
+  EXPECT_EQ(render(view).pixelColor(300, 200), QColor(Qt::white));
+}
+
+TEST(RobotCameraView, NewCellsRepaintOnlyTheInset) {
+  RobotCameraView view;
+  showBlackImage(view);
+  view.setGridCells(std::vector<double>(64, 0.0));
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  QCoreApplication::processEvents();
+  PaintedRegion painted;
+  view.installEventFilter(&painted);
+  std::vector<double> cells(64, 0.0);
+  cells[63] = 255.0;
+  view.setGridCells(cells);
+  QCoreApplication::processEvents();
+  view.removeEventFilter(&painted);
+  // The inset spans x 6..86, y 394..474 (GridInsetShowsTheCellIntensities); 2 px of margin.
+  EXPECT_TRUE(painted.region.contains(QPoint(81, 469)));
+  EXPECT_FALSE(painted.region.contains(QPoint(300, 200)));
+  EXPECT_LE(painted.region.boundingRect().width(), 84);
+  EXPECT_LE(painted.region.boundingRect().height(), 84);
+  EXPECT_EQ(qGray(render(view).pixel(81, 469)), 255);
 }
 
 TEST(SceneView, AttentionHighlightsTheRobotFace) {
@@ -164,6 +211,67 @@ TEST(ActionTimeline, BlocksTurnsAndMarkers) {
   EXPECT_TRUE(near(shot.pixelColor(56 + 200, 10), ActionPalette::actionColour(9), 10));
   // Learned marker line at 8 s (x = 376) on the turn lane.
   EXPECT_TRUE(near(shot.pixelColor(376, 70), ActionPalette::behaviourColour(1).darker(130), 20));
+}
+
+TEST(ScoresPlot, MovingTheCursorRedrawsOnlyItsLayer) {
+  ScoresPlot plot;
+  plot.resize(600, 300);
+  for (int i = 0; i <= 100; ++i) plot.addSample(i * 0.1, 0, 0.5, 0.0, 1.0);
+  plot.setTimeWindow(0.0, 10.0);
+  QCoreApplication::processEvents();  // the queued replot
+  QSignalSpy replots(plot.plot(), &QCustomPlot::beforeReplot);
+  plot.setCursor(2.0);
+  plot.setCursor(7.0);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(replots.count(), 0);
+  ASSERT_TRUE(plot.cursor().has_value());
+  EXPECT_DOUBLE_EQ(*plot.cursor(), 7.0);
+  const QImage shot = plot.grab().toImage();
+  const auto x = [&](double t_s) { return static_cast<int>(std::lround(plot.plot()->xAxis->coordToPixel(t_s))); };
+  const auto y = [&](double value) { return static_cast<int>(std::lround(plot.plot()->yAxis->coordToPixel(value))); };
+  // A colour within 2 px of (px, py) along x (vertical lines) or y (horizontal lines), antialiasing aside.
+  const auto around = [](const QImage& image, int px, int py, bool alongX, const QColor& colour) {
+    for (int d = -2; d <= 2; ++d)
+      if (near(image.pixelColor(alongX ? px + d : px, alongX ? py : py + d), colour, 30)) return true;
+    return false;
+  };
+  const QColor red(0xe0, 0x30, 0x30);
+  EXPECT_TRUE(around(shot, x(7.0), y(0.75), true, red));
+  EXPECT_FALSE(around(shot, x(2.0), y(0.75), true, red));
+  // The graphs are still there: the hide score at 0.5.
+  EXPECT_TRUE(around(shot, x(8.5), y(0.5), false, ActionPalette::behaviourColour(0)));
+  plot.setCursor(std::nullopt);
+  EXPECT_FALSE(around(plot.grab().toImage(), x(7.0), y(0.75), true, red));
+}
+
+TEST(ActionTimeline, MovingTheCursorRepaintsOnlyTheStripsUnderIt) {
+  ActionTimeline timeline;
+  timeline.resize(462, 100);
+  timeline.setTimeWindow(0.0, 10.0);
+  timeline.setBlocks({{0.0, 10.0, 0, QStringLiteral("home")}});
+  timeline.setCursor(2.0);
+  timeline.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&timeline));
+  QCoreApplication::processEvents();
+  PaintedRegion painted;
+  timeline.installEventFilter(&painted);
+  timeline.setCursor(5.0);
+  QCoreApplication::processEvents();
+  timeline.removeEventFilter(&painted);
+  // Plot x 56..456 (40 px/s): the cursor leaves x = 136 and reaches x = 256.
+  EXPECT_TRUE(painted.region.contains(QPoint(136, 30)));
+  EXPECT_TRUE(painted.region.contains(QPoint(256, 30)));
+  EXPECT_FALSE(painted.region.contains(QPoint(200, 30)));
+  EXPECT_LE(painted.region.boundingRect().width(), 256 - 136 + 8);
+  const QColor red(0xe0, 0x30, 0x30);
+  QImage shot = render(timeline);
+  EXPECT_TRUE(near(shot.pixelColor(256, 30), red, 10)) << shot.pixelColor(256, 30).name().toStdString();
+  EXPECT_TRUE(near(shot.pixelColor(136, 30), ActionPalette::actionColour(0), 10));
+  // New blocks are drawn (the cached image is redrawn), the cursor stays.
+  timeline.setBlocks({{0.0, 10.0, 9, QStringLiteral("drum-hit")}});
+  shot = render(timeline);
+  EXPECT_TRUE(near(shot.pixelColor(136, 30), ActionPalette::actionColour(9), 10));
+  EXPECT_TRUE(near(shot.pixelColor(256, 30), red, 10));
 }
 
 TEST(RobotPoseView, HandsFollowTheArmJoints) {
