@@ -6,10 +6,18 @@
 #include <gtest/gtest.h>
 #include <QTemporaryDir>
 #include <map>
+#include <ostream>
 #include <string>
 
 #include "sessions/database.h"
 #include "sessions/store_location.h"
+
+namespace eiha::sessions {
+/// How gtest prints a back end in test listings ("sqlite", "postgresql"), found by ADL.
+inline void PrintTo(StoreBackend backend, std::ostream* out) {
+  *out << (backend == StoreBackend::Postgresql ? "postgresql" : "sqlite");
+}
+}  // namespace eiha::sessions
 
 namespace eiha::testing {
 
