@@ -8,6 +8,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <stdexcept>
 
 #include "sessions/store_location.h"
@@ -51,6 +52,9 @@ void OpenStudyDialog::accept() {
     sessions::StoreLocation::parse(location().toStdString());
   } catch (const std::invalid_argument& error) {
     problem_->setText(QString::fromUtf8(error.what()));
+    // The wrapped message may need more lines than the dialog has room for: grow to fit.
+    layout()->activate();
+    resize(width(), std::max(height(), heightForWidth(width())));
     return;
   }
   QDialog::accept();

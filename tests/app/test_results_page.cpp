@@ -188,6 +188,9 @@ TEST(OpenStudyDialog, TakesAFileOrAPostgresqlUrlAndNamesABadOne) {
   EXPECT_TRUE(dialog.problem()->text().contains("'postgresql://anna:secret@db.lab.example/turn_taking'"))
       << dialog.problem()->text().toStdString();
   EXPECT_TRUE(dialog.problem()->text().contains("~/.pgpass or PGPASSWORD"));
+  // The wrapped message is shown whole: the label is as tall as its lines need.
+  QCoreApplication::processEvents();
+  EXPECT_GE(dialog.problem()->height(), dialog.problem()->heightForWidth(dialog.problem()->width()));
   dialog.edit()->setText(QStringLiteral("  postgresql://anna@db.lab.example:6543/turn_taking "));
   EXPECT_TRUE(dialog.problem()->text().isEmpty());
   dialog.okButton()->click();
