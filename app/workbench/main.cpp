@@ -77,10 +77,13 @@ int takeScreenshot(QApplication& application, const QString& file, const QString
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Screenshots are taken offscreen unless a platform was chosen.
-  for (int i = 1; i < argc; ++i)
-    if (QByteArray(argv[i]) == "--screenshot" && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-      qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Screenshots are taken offscreen unless a platform was chosen; --help and
+  // --version need no display either.
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray arg(argv[i]);
+    const bool noWindow = arg == "--screenshot" || arg == "--help" || arg == "-h" || arg == "--version" || arg == "-v";
+    if (noWindow && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
   QApplication application(argc, argv);
   QApplication::setApplicationName(QStringLiteral("eiha-workbench"));
   QApplication::setOrganizationName(QStringLiteral("eiha-workbench"));

@@ -9,6 +9,8 @@
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QLabel>
+#include <QFile>
+#include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -303,3 +305,23 @@ TEST_F(WorkbenchWindow, LayoutAndChoicesAreRestoredAfterARestart) {
 }
 
 }  // namespace
+
+// The window's program answers --help and --version on a machine without a
+// display (no DISPLAY, no WAYLAND_DISPLAY, no platform chosen), as the README promises.
+TEST(WorkbenchProgram, HelpAndVersionNeedNoDisplay) {
+  const QString program = QStringLiteral(EIHA_BINARY_DIR "/app/eiha-workbench");
+  if (!QFile::exists(program)) GTEST_SKIP() << "eiha-workbench not built";
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  for (const char* name : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"}) env.remove(name);
+  for (const QString& option : {QStringLiteral("--help"), QStringLiteral("--version")}) {
+    QProcess process;
+    process.setProcessEnvironment(env);
+    process.start(program, {option});
+    ASSERT_TRUE(process.waitForFinished(30000)) << option.toStdString();
+    EXPECT_EQ(process.exitStatus(), QProcess::NormalExit) << option.toStdString();
+    EXPECT_EQ(process.exitCode(), 0) << option.toStdString() << ": " << process.readAllStandardError().toStdString();
+    const QString out = QString::fromUtf8(process.readAllStandardOutput());
+    EXPECT_TRUE(out.contains(option == QLatin1String("--help") ? QStringLiteral("Usage:") : QStringLiteral("eiha-workbench ")))
+        << option.toStdString() << ": " << out.toStdString();
+  }
+}
