@@ -60,6 +60,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   modes_->addTab(explore_, tr("Explore"));
   code_ = new CodePage(modes_);
   modes_->addTab(code_, tr("Code"));
+  // Explore and Code list the same study: it is read (and crash-recovered) once for both.
+  code_->browser()->mirror(explore_->browser());
   results_ = new ResultsPage(modes_);
   modes_->addTab(results_, tr("Results"));
   // The Results mode shows the study the trials are recorded to, re-read each time it is opened.
@@ -129,7 +131,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             lastFailure_.clear();
             explore_->browser()->refresh(run_->setup()->databasePath());
             explore_->browser()->select(id);
-            code_->browser()->refresh(run_->setup()->databasePath());
           });
   connect(controller_, &LiveTrialController::trialFailed, this, [this](const QString& message) {
     lastFailure_ = message;
@@ -146,12 +147,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   const QString savedMode = WorkbenchSettings::value(WorkbenchSettings::Mode).toString();
   for (Mode m : {Mode::Run, Mode::Explore, Mode::Code, Mode::Results})
     if (savedMode == QLatin1String(modeKey(m))) setMode(m);
-  // Both lists read the same study; whichever opens it first runs the crash
-  // recovery, and both report it.
-  connect(explore_->browser(), &SessionBrowser::trialsRecovered, code_->browser(), &SessionBrowser::noteRecovery);
-  connect(code_->browser(), &SessionBrowser::trialsRecovered, explore_->browser(), &SessionBrowser::noteRecovery);
   explore_->browser()->refresh(run_->setup()->databasePath());
-  code_->browser()->refresh(run_->setup()->databasePath());
   statusBar()->showMessage(tr("Ready"));
 }
 

@@ -11,6 +11,8 @@
 #include <QVBoxLayout>
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "sessions/database.h"
 #include "sessions/store_location.h"
@@ -73,20 +75,39 @@ SessionBrowser::~SessionBrowser() {
     if (loader) loader->wait();
 }
 
+std::vector<SessionBrowser*> SessionBrowser::views() {
+  std::vector<SessionBrowser*> views{this};
+  for (const QPointer<SessionBrowser>& mirror : mirrors_)
+    if (mirror) views.push_back(mirror);
+  return views;
+}
+
+void SessionBrowser::mirror(SessionBrowser* source) {
+  source_ = source;
+  if (source) source->mirrors_.append(this);
+}
+
 void SessionBrowser::refresh(const QString& databasePath) {
-  databasePath_ = databasePath;
-  const int generation = ++generation_;
-  const bool onServer = sessions::StoreLocation::looksLikeUrl(databasePath.toStdString());
-  if (databasePath.isEmpty() || (!onServer && !QFileInfo::exists(databasePath))) {
-    loading_ = false;
-    list_->clear();
-    status_->setText(tr("No database yet at %1: it is created when the first trial starts.").arg(databasePath));
-    pendingSelection_.reset();
-    emit listed(0);
+  if (source_) {
+    source_->refresh(databasePath);
     return;
   }
-  loading_ = true;
-  status_->setText(tr("Reading %1...").arg(databasePath));
+  const int generation = ++generation_;
+  const bool onServer = sessions::StoreLocation::looksLikeUrl(databasePath.toStdString());
+  const bool missing = databasePath.isEmpty() || (!onServer && !QFileInfo::exists(databasePath));
+  for (SessionBrowser* view : views()) {
+    view->databasePath_ = databasePath;
+    view->loading_ = !missing;
+    if (!missing) {
+      view->status_->setText(tr("Reading %1...").arg(databasePath));
+      continue;
+    }
+    view->list_->clear();
+    view->status_->setText(tr("No database yet at %1: it is created when the first trial starts.").arg(databasePath));
+    view->pendingSelection_.reset();
+    emit view->listed(0);
+  }
+  if (missing) return;
   QPointer<SessionBrowser> self(this);
   QThread* loader = QThread::create([self, databasePath, generation] {
     auto listing = std::make_shared<Listing>();
@@ -110,14 +131,15 @@ void SessionBrowser::refresh(const QString& databasePath) {
         qApp,
         [self, listing, generation] {
           if (!self) return;
-          const int recovered = listing->recoveredTrials;
-          if (recovered > 0) emit self->trialsRecovered(listing->databasePath, recovered);
-          if (self->generation_ != generation) {  // a newer refresh is under way
-            self->noteRecovery(listing->databasePath, recovered);
+          if (self->generation_ != generation) {  // a newer refresh is under way: it reports this one's recovery
+            self->unreportedRecoveries_ += listing->recoveredTrials;
             return;
           }
-          self->loading_ = false;
-          self->showListing(*listing);
+          listing->recoveredTrials += std::exchange(self->unreportedRecoveries_, 0);
+          for (SessionBrowser* view : self->views()) {
+            view->loading_ = false;
+            view->showListing(*listing);
+          }
         },
         Qt::QueuedConnection);
   });
@@ -162,30 +184,14 @@ void SessionBrowser::showListing(const Listing& listing) {
   list_->addTopLevelItems(items);
   list_->setSortingEnabled(true);
   list_->sortByColumn(IdColumn, Qt::DescendingOrder);
-  listedTrials_ = static_cast<int>(summaries.size());
-  recoveriesShown_ = recoveriesToShow_ + listing.recoveredTrials;
-  recoveriesToShow_ = 0;
-  showStatus();
+  QString status = tr("%n trial(s) in %1", "", static_cast<int>(summaries.size())).arg(listing.databasePath);
+  if (listing.recoveredTrials > 0)
+    status += tr("; %n trial(s) found still running after a crash, now marked interrupted", "",
+                 listing.recoveredTrials);
+  status_->setText(status);
   if (pendingSelection_) selectNow(*pendingSelection_);
   pendingSelection_.reset();
   emit listed(static_cast<int>(summaries.size()));
-}
-
-void SessionBrowser::showStatus() {
-  QString status = tr("%n trial(s) in %1", "", listedTrials_).arg(databasePath_);
-  if (recoveriesShown_ > 0)
-    status += tr("; %n trial(s) found still running after a crash, now marked interrupted", "", recoveriesShown_);
-  status_->setText(status);
-}
-
-void SessionBrowser::noteRecovery(const QString& databasePath, int trials) {
-  if (trials <= 0 || databasePath != databasePath_) return;
-  if (loading_) {
-    recoveriesToShow_ += trials;  // shown with the list being read
-    return;
-  }
-  recoveriesShown_ += trials;
-  showStatus();
 }
 
 QString SessionBrowser::statusText() const { return status_->text(); }

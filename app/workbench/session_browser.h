@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include <optional>
+#include <vector>
 
 class QLabel;
 class QThread;
@@ -57,24 +58,23 @@ class SessionBrowser : public QWidget {
   QString text(qint64 trialId, Column column) const;
   /// Selects a trial's row (once the list being read arrives, if a refresh is under way).
   void select(qint64 trialId);
-  /// Reports in the status line that `trials` crashed trials of `databasePath`
-  /// were marked interrupted by another reader of the same study (whichever
-  /// reader opens the file first runs the recovery; the others find nothing).
-  void noteRecovery(const QString& databasePath, int trials);
+  /// From now on shows the lists `source` reads instead of reading the study
+  /// itself (refresh() is passed on to it): two views of one study open it once,
+  /// so its crash recovery runs once and both report it.
+  void mirror(SessionBrowser* source);
 
  signals:
   /// A refresh finished: the list shows `trials` trials (0 when the file could not be read).
   void listed(int trials);
   /// A trial was chosen (double click or Enter).
   void trialActivated(qint64 trialId);
-  /// Opening `databasePath` marked `trials` crashed trials interrupted.
-  void trialsRecovered(const QString& databasePath, int trials);
 
  private:
   struct Listing;
   void showListing(const Listing& listing);
   void selectNow(qint64 trialId);
-  void showStatus();
+  /// This browser and the ones mirroring it.
+  std::vector<SessionBrowser*> views();
 
   QTreeWidget* list_;
   QLabel* status_;
@@ -82,9 +82,9 @@ class SessionBrowser : public QWidget {
   bool loading_ = false;
   int generation_ = 0;                  // of the latest refresh; older results are ignored
   std::optional<qint64> pendingSelection_;
-  int listedTrials_ = 0;                // in the list shown
-  int recoveriesShown_ = 0;             // crashed trials reported in the status line
-  int recoveriesToShow_ = 0;            // reported while a refresh was reading
+  int unreportedRecoveries_ = 0;        // recovered by a superseded refresh, shown with the next list
+  QPointer<SessionBrowser> source_;     // the browser whose lists this one shows (mirror())
+  QList<QPointer<SessionBrowser>> mirrors_;
   QList<QPointer<QThread>> loaders_;
 };
 
