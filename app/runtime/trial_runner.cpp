@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "app/runtime/parameters_json.h"
-#include "core/action_repertoire.h"
+#include "core/analysis/interaction_log.h"
 #include "devices/action_library.h"
 
 namespace eiha::app {
@@ -137,9 +137,7 @@ void TrialRunner::publishWithRealRobot(int64_t t_ms) {
   }
   for (const auto& e : scratch_) publish(e);
   if (realAction_ && config_.robotBody->actionFinished()) {
-    const std::string detail =
-        std::string(R"({"action":")") + std::string(eiha::core::ActionRepertoire::name(*realAction_)) + "\"}";
-    publish({motionEnd_ms.value_or(t_ms), "action_end", 0.0, detail});
+    publish({motionEnd_ms.value_or(t_ms), "action_end", 0.0, eiha::core::actionEventDetail(*realAction_)});
     realAction_.reset();
   }
 }

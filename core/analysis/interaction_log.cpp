@@ -5,6 +5,10 @@
 
 namespace eiha::core {
 
+std::string actionEventDetail(ActionId action) {
+  return std::string(R"({"action":")") + std::string(ActionRepertoire::name(action)) + "\"}";
+}
+
 std::optional<std::string> jsonStringField(std::string_view json, std::string_view field) {
   const std::string key = "\"" + std::string(field) + "\"";
   size_t pos = json.find(key);

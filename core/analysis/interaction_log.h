@@ -64,6 +64,10 @@ class InteractionLogBuilder {
   int64_t lastTime_ms_ = 0;
 };
 
+/// The detail of an action_start / action_end event: {"action":"<name>"}, the
+/// action's ActionRepertoire name, as InteractionLogBuilder reads it.
+std::string actionEventDetail(ActionId action);
+
 /// The value of a string field of a flat JSON object text, e.g.
 /// jsonStringField(R"({"action":"home"})", "action") == "home"; nullopt if absent.
 std::optional<std::string> jsonStringField(std::string_view json, std::string_view field);

@@ -3,17 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/analysis/interaction_log.h"
 #include "devices/intensity_grid.h"
 
 namespace eiha::devices {
 
-using eiha::core::ActionRepertoire;
 using eiha::core::TrialEvent;
 
 namespace {
-std::string actionDetail(eiha::core::ActionId action) {
-  return std::string(R"({"action":")") + std::string(ActionRepertoire::name(action)) + "\"}";
-}
 double linearFalloff(double value_deg, double free_deg, double lost_deg) {
   const double a = std::fabs(value_deg);
   if (a <= free_deg) return 1.0;
@@ -61,7 +58,7 @@ double SimulatedWorld::truthFaceProbability(double occlusion) const {
 
 void SimulatedWorld::startAction(int64_t t_ms, eiha::core::ActionId action, std::vector<TrialEvent>& events) {
   robot_.execute(action);
-  events.push_back({t_ms, "action_start", 0.0, actionDetail(action)});
+  events.push_back({t_ms, "action_start", 0.0, eiha::core::actionEventDetail(action)});
   partner_->robotActionStarted(t_ms, action);
 }
 
@@ -82,7 +79,7 @@ void SimulatedWorld::sample(int64_t t_ms, const eiha::core::SensorLayout& layout
   if (motion.finished) {
     const int64_t end_ms =
         std::min(t_ms, from_ms + static_cast<int64_t>(std::llround(motion.finishedAfter_s * 1000.0)));
-    produced.push_back({end_ms, "action_end", 0.0, actionDetail(*motion.finished)});
+    produced.push_back({end_ms, "action_end", 0.0, eiha::core::actionEventDetail(*motion.finished)});
     partner_->robotActionEnded(end_ms, *motion.finished);
   }
 
