@@ -19,7 +19,13 @@ void VideoFileWriter::open(const std::string& path, int width, int height, doubl
   close();
   if (width <= 0 || height <= 0) throw std::runtime_error("cannot record video of size 0 to " + path);
   const int fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-  if (!impl_->writer.open(path, cv::CAP_OPENCV_MJPEG, fourcc, nominalFps, cv::Size(width, height), true))
+  // FFmpeg's Motion-JPEG encoder first: OpenCV's own one (4.6) ends the entropy-coded data
+  // of some frames early (the last 16 x 16 block is lost; libjpeg reports "premature end of
+  // data segment"), depending on the image. It remains the fallback where OpenCV was built
+  // without FFmpeg.
+  const cv::Size size(width, height);
+  if (!impl_->writer.open(path, cv::CAP_FFMPEG, fourcc, nominalFps, size, true) &&
+      !impl_->writer.open(path, cv::CAP_OPENCV_MJPEG, fourcc, nominalFps, size, true))
     throw std::runtime_error("cannot write video file " + path);
   ::chmod(path.c_str(), 0600);
   path_ = path;

@@ -15,7 +15,7 @@ struct VideoImage {
 };
 
 /// Writes recorded camera frames to a Motion-JPEG AVI file (OpenCV
-/// VideoWriter; MJPG/AVI plays in VLC, ELAN, BORIS and ffmpeg). The real
+/// VideoWriter through FFmpeg; MJPG/AVI plays in VLC, ELAN, BORIS and ffmpeg). The real
 /// capture time of each frame goes to `media_frame`, so the nominal frame rate
 /// only matters for players. The file is created readable by its owner only.
 /// One thread at a time.

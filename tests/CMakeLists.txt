@@ -40,3 +40,7 @@ eiha_add_tests(devices QT LIBS eiha_devices eiha_resources)
 eiha_add_tests(sessions QT LIBS eiha_sessions eiha_resources)
 eiha_add_tests(widgets QT LIBS eiha_widgets)
 eiha_add_tests(app QT LIBS eiha_workbench eiha_runtime eiha_widgets)
+
+# The video writer's test decodes each recorded frame with libjpeg itself.
+find_package(JPEG REQUIRED)
+target_link_libraries(sessions_test_video_file_writer PRIVATE JPEG::JPEG)
