@@ -14,17 +14,17 @@ void ExperienceProjector::add(int64_t id, const eiha::core::ExperienceWindow& wi
   Point point;
   point.toLandmarks.reserve(static_cast<size_t>(maxLandmarks_));
   double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& landmark : landmarks_) {
-    const double d = eiha::core::InformationDistance::distance(window, landmark);
-    point.toLandmarks.push_back(d);
-    nearest = std::min(nearest, d);
+  if (landmarks_.size() > 0) {
+    const Eigen::VectorXd d = landmarks_.distancesFrom(window);
+    point.toLandmarks.assign(d.data(), d.data() + d.size());
+    nearest = d.minCoeff();
   }
   const bool full = static_cast<int>(landmarks_.size()) >= maxLandmarks_;
   if (!full) point.window = window;
   const bool becomesLandmark = !full && nearest > spacing_;
   points_[id] = std::move(point);
   if (becomesLandmark) {
-    landmarks_.push_back(window);
+    landmarks_.add(window);
     for (auto& [otherId, other] : points_)
       other.toLandmarks.push_back(otherId == id || !other.window
                                       ? (otherId == id ? 0.0 : std::numeric_limits<double>::quiet_NaN())
@@ -57,13 +57,7 @@ Eigen::Vector2d ExperienceProjector::place(const std::vector<double>& toLandmark
 }
 
 void ExperienceProjector::refit() {
-  const auto k = static_cast<Eigen::Index>(landmarks_.size());
-  Eigen::MatrixXd distances = Eigen::MatrixXd::Zero(k, k);
-  for (Eigen::Index i = 0; i < k; ++i)
-    for (Eigen::Index j = i + 1; j < k; ++j)
-      distances(i, j) = distances(j, i) = eiha::core::InformationDistance::distance(landmarks_[static_cast<size_t>(i)],
-                                                                                    landmarks_[static_cast<size_t>(j)]);
-  auto fitted = eiha::core::LandmarkMds::fit(distances, 2);
+  auto fitted = eiha::core::LandmarkMds::fit(landmarks_.distanceMatrix(), 2);
   if (!fitted) return;
   ++refits_;
   mds_ = std::move(fitted);

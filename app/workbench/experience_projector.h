@@ -13,7 +13,8 @@
 namespace eiha::app {
 
 /// Places experiences on a stable 2-D map as they are created: landmark MDS
-/// (core::LandmarkMds) with landmarks chosen max-min from the first
+/// (core::LandmarkMds; distances to the landmarks through the packed kernel,
+/// core::LandmarkWindows) with landmarks chosen max-min from the first
 /// experiences (a new one becomes a landmark while fewer than maxLandmarks
 /// exist and it is farther than landmarkSpacing from all of them). While the
 /// landmark set grows, the layout is refitted and aligned to the previous one
@@ -48,7 +49,7 @@ class ExperienceProjector {
 
   int maxLandmarks_;
   double spacing_;
-  std::vector<eiha::core::ExperienceWindow> landmarks_;
+  eiha::core::LandmarkWindows landmarks_;
   std::unordered_map<int64_t, Point> points_;
   std::unordered_map<int64_t, Eigen::Vector2d> positions_;
   std::optional<eiha::core::LandmarkMds> mds_;
