@@ -24,6 +24,16 @@ ExperienceWindow randomWindow(std::mt19937& rng) {
   return ExperienceWindow(12, 20, bins);
 }
 
+/// Adds `count` random windows with ids 0.. and returns them.
+std::vector<ExperienceWindow> addRandom(ExperienceProjector& projector, int count, std::mt19937& rng) {
+  std::vector<ExperienceWindow> windows;
+  for (int id = 0; id < count; ++id) {
+    windows.push_back(randomWindow(rng));
+    projector.add(id, windows.back());
+  }
+  return windows;
+}
+
 TEST(ExperienceProjector, DuplicatesNeverBecomeLandmarksAndTheSetStopsAtItsSize) {
   std::mt19937 rng(5);
   ExperienceProjector projector(4, 0.05);
@@ -43,11 +53,7 @@ TEST(ExperienceProjector, DuplicatesNeverBecomeLandmarksAndTheSetStopsAtItsSize)
 TEST(ExperienceProjector, FullSetPlacesNewPointsWithoutMovingOthers) {
   std::mt19937 rng(11);
   ExperienceProjector projector(3, 0.05);
-  std::vector<ExperienceWindow> windows;
-  for (int id = 0; id < 10; ++id) {
-    windows.push_back(randomWindow(rng));
-    projector.add(id, windows.back());
-  }
+  const std::vector<ExperienceWindow> windows = addRandom(projector, 10, rng);
   ASSERT_EQ(projector.landmarkCount(), 3);
   const auto before = projector.positions();
   projector.add(100, windows[6]);
@@ -62,11 +68,7 @@ TEST(ExperienceProjector, FullSetPlacesNewPointsWithoutMovingOthers) {
 TEST(ExperienceProjector, LandmarksSitAtTheirInformationDistances) {
   std::mt19937 rng(23);
   ExperienceProjector projector(3, 0.05);
-  std::vector<ExperienceWindow> windows;
-  for (int id = 0; id < 3; ++id) {
-    windows.push_back(randomWindow(rng));
-    projector.add(id, windows.back());
-  }
+  const std::vector<ExperienceWindow> windows = addRandom(projector, 3, rng);
   ASSERT_EQ(projector.landmarkCount(), 3);
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
