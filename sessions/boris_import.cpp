@@ -56,8 +56,12 @@ std::vector<AnnotationRow> BorisImport::parse(const std::string& path, const std
   std::map<std::pair<std::string, std::string>, size_t> open;  // (subject, code) -> row of its open state event
   for (qsizetype i = 0; i < events.size(); ++i) {
     const QJsonArray e = events.at(i).toArray();
-    if (e.size() < 3 || !e.at(0).isDouble() || !std::isfinite(e.at(0).toDouble()) || e.at(0).toDouble() < 0)
-      throw ImportError(path, 0, where + std::to_string(i) + ": expected [time_s >= 0, subject, code, ...]");
+    // The upper bound keeps the time in milliseconds far inside int64 (1e9 s is 31 years).
+    constexpr double kLatest_s = 1e9;
+    if (e.size() < 3 || !e.at(0).isDouble() || !std::isfinite(e.at(0).toDouble()) || e.at(0).toDouble() < 0 ||
+        e.at(0).toDouble() > kLatest_s)
+      throw ImportError(path, 0,
+                        where + std::to_string(i) + ": expected [time_s from 0 to 1e9, subject, code, ...]");
     const std::string subject = e.at(1).toString().toStdString(), code = e.at(2).toString().toStdString();
     if (code.empty()) throw ImportError(path, 0, where + std::to_string(i) + ": no behaviour code");
     if (ours && (subject == BorisExport::kRobotSubject || subject == BorisExport::kPartnerSubject)) continue;

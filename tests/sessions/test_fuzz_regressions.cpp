@@ -46,4 +46,16 @@ TEST_F(FuzzRegressionTest, ABorisStateEventStoppedBeforeItsStartIsRefusedNamingT
   EXPECT_TRUE(AnnotationDao(db_.connection()).annotations(trial_).empty());
 }
 
+// The same project with the state event's stop at 1e300 s: finite and >= 0, so it passed the
+// checks, and the conversion to milliseconds (llround) overflowed int64 (undefined behaviour;
+// on x86-64 a negative time that then read as "stopped before its start").
+TEST_F(FuzzRegressionTest, ABorisEventTimeBeyondInt64MillisecondsIsRefusedNamingTheEvent) {
+  const std::string file = kFuzz + "boris-event-time-beyond-int64-milliseconds";
+  const std::string expected =
+      file + ": observation 'trial-1', event 4: expected [time_s from 0 to 1e9, subject, code, ...]";
+  EXPECT_EQ(errorOf([&] { BorisImport::parse(file); }), expected);
+  EXPECT_EQ(errorOf([&] { BorisImport(db_).importInto(trial_, file); }), expected);
+  EXPECT_TRUE(AnnotationDao(db_.connection()).annotations(trial_).empty());
+}
+
 }  // namespace
