@@ -38,13 +38,16 @@ int agreementCommand(const std::vector<std::string>& args) {
   if (comma == std::string::npos || comma == 0 || comma + 1 == coders.size() ||
       coders.find(',', comma + 1) != std::string::npos)
     throw UsageError("--coders '" + coders + "': expected two names, A,B");
+  const std::string coderA = coders.substr(0, comma), coderB = coders.substr(comma + 1);
+  if (coderA == coderB)
+    throw UsageError("--coders '" + coders + "': the same coding twice; name two different codings (a coding always " +
+                     "agrees with itself)");
   const int grid = options.getInt("grid-ms"), tolerance = options.getInt("tolerance-ms");
   if (grid <= 0) throw UsageError("--grid-ms must be > 0");
   if (tolerance < 0) throw UsageError("--tolerance-ms must be >= 0");
   sessions::Database db;
   db.openOrThrow(databaseOption(options, app::defaultDatabasePath()));
-  const app::TrialAgreement agreement = app::trialAgreement(db, options.getInt("trial"), coders.substr(0, comma),
-                                                            coders.substr(comma + 1), grid, tolerance);
+  const app::TrialAgreement agreement = app::trialAgreement(db, options.getInt("trial"), coderA, coderB, grid, tolerance);
   std::cout << app::formatAgreement(agreement);
   if (const auto csv = options.optional("csv")) {
     app::agreementCsv(agreement).write(*csv);

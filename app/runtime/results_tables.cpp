@@ -1,6 +1,8 @@
 #include "app/runtime/results_tables.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "app/runtime/text_format.h"
@@ -28,6 +30,15 @@ std::string kappaText(const core::KappaResult& k) { return k.kappa ? fmt("%.3f",
 }  // namespace
 
 std::string formatP(const std::optional<double>& p) { return optionalNumber(p, "%.3f"); }
+
+std::string formatShare(double share) {
+  for (int decimals = 4; decimals < 9; ++decimals) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, share);
+    if (share >= 1.0 || std::strtod(buffer, nullptr) < 1.0) return buffer;
+  }
+  return fmt("%.9f", share);
+}
 
 std::string formatStudyReport(const StudyReport& report) {
   const core::StudyResults& r = report.results;
@@ -151,7 +162,7 @@ std::string formatAgreement(const TrialAgreement& a) {
       << fmt("%.1f", a.grid.span_ms / 1000.0) << " s in " << a.grid.overall.cells << " cells of " << a.grid.grid_ms
       << " ms\n";
   out << "Cohen's kappa overall " << kappaText(a.grid.overall) << grid << ", observed agreement "
-      << fmt("%.3f", a.grid.overall.observedAgreement) << ", chance " << fmt("%.3f", a.grid.overall.chanceAgreement)
+      << formatShare(a.grid.overall.observedAgreement) << ", chance " << formatShare(a.grid.overall.chanceAgreement)
       << "\n\nConfusion matrix (cells; rows A, columns B)\n";
   size_t width = 8;
   for (const auto& c : a.grid.categories) width = std::max(width, c.size() + 2);

@@ -10,6 +10,11 @@ namespace eiha::app {
 /// A p-value or number as the tables print it ("0.024"; "--" when absent).
 std::string formatP(const std::optional<double>& p);
 
+/// An agreement share in [0, 1] (observed or chance agreement) with 4 decimals,
+/// or as many more (up to 9) as keep a value below 1 from reading as 1:
+/// 0.82 -> "0.8200", 0.99967 -> "0.9997", 0.999996 -> "0.999996", 1 -> "1.0000".
+std::string formatShare(double share);
+
 /// The plain-text tables `eiha results` prints: source and settings; per
 /// behaviour and condition successes / trials and %, with Fisher's exact test
 /// against the reference (one-sided "reference learns more often" and

@@ -69,6 +69,25 @@ sessions::StoreOptions readOnlyOptions() {
   return options;
 }
 
+/// `text` broken at spaces into lines of at most `width` characters (a word longer stays whole),
+/// so that a table's column headers stay narrow.
+QString wrapped(const QString& text, int width = 16) {
+  QStringList lines;
+  QString line;
+  for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+    if (!line.isEmpty() && line.size() + 1 + word.size() > width) {
+      lines << line;
+      line = word;
+    } else {
+      line = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+    }
+  }
+  lines << line;
+  return lines.join(QLatin1Char('\n'));
+}
+
+QString kappaHeader(int grid_ms) { return QObject::tr("Kappa\n(%1 ms grid)").arg(grid_ms); }
+
 QString withSuffix(const QString& path, const QString& suffix) {
   return QString::fromStdString(trialsCsvPathFor(path.toStdString())).replace(QStringLiteral("-trials"), suffix);
 }
@@ -172,14 +191,14 @@ ResultsPage::ResultsPage(QWidget* parent) : QWidget(parent) {
   agreementLayout->addWidget(kappa_);
   auto* agreementSplit = new QSplitter(Qt::Horizontal, agreement);
   auto* agreementTables = new QSplitter(Qt::Vertical, agreementSplit);
-  agreementTable_ = makeTable(agreementTables, {tr("Label"), tr("Kappa"), tr("Events A"), tr("Events B"),
+  agreementTable_ = makeTable(agreementTables, {tr("Label"), kappaHeader(100), tr("Events A"), tr("Events B"),
                                                 tr("Matched"), tr("Precision"), tr("Recall"), tr("F1")});
   agreementTable_->setObjectName(QStringLiteral("agreementTable"));
   confusion_ = makeTable(agreementTables, {});
   confusion_->setObjectName(QStringLiteral("agreementConfusion"));
   confusion_->verticalHeader()->setVisible(true);
   agreementPlot_ = makePlot(agreementSplit, QStringLiteral("agreementPlot"));
-  agreementSplit->setSizes({900, 900});
+  agreementSplit->setSizes({1000, 800});
   agreementLayout->addWidget(agreementSplit, 1);
   views_->addTab(agreement, tr("Agreement"));
 
@@ -344,6 +363,7 @@ void ResultsPage::recomputeAgreement() {
   agreementPlot_->clearPlottables();
   agreementPlot_->clearItems();
   agreementPlot_->replot();
+  agreementTable_->horizontalHeaderItem(1)->setText(kappaHeader(grid_->value()));
   if (agreementTrial_->count() == 0 || coderA_->currentText() == coderB_->currentText()) {
     kappa_->setText(agreementTrial_->count() == 0 ? tr("No trials.") : tr("Choose two different codings."));
     return;
@@ -366,8 +386,8 @@ void ResultsPage::recomputeAgreement() {
                       .arg(kappaText(a.grid.overall))
                       .arg(a.grid.grid_ms)
                       .arg(a.grid.overall.cells)
-                      .arg(a.grid.overall.observedAgreement, 0, 'f', 3)
-                      .arg(a.grid.overall.chanceAgreement, 0, 'f', 3)
+                      .arg(QString::fromStdString(formatShare(a.grid.overall.observedAgreement)))
+                      .arg(QString::fromStdString(formatShare(a.grid.overall.chanceAgreement)))
                       .arg(a.events.tolerance_ms));
   auto addRow = [&](const core::LabelEventAgreement& e, const core::KappaResult& k) {
     const int row = agreementTable_->rowCount();
@@ -384,7 +404,7 @@ void ResultsPage::recomputeAgreement() {
   QStringList names;
   for (const auto& c : a.grid.categories) names << QString::fromStdString(c);
   QStringList columns;
-  for (const QString& c : names) columns << tr("B: %1").arg(c);
+  for (const QString& c : names) columns << wrapped(tr("B: %1").arg(c));
   confusion_->setVerticalHeaderLabels([&] {
     QStringList rows;
     for (const QString& c : names) rows << tr("A: %1").arg(c);

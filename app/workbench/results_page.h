@@ -55,6 +55,7 @@ class ResultsPage : public QWidget {
   QComboBox* agreementTrialCombo() const { return agreementTrial_; }
   QComboBox* coderACombo() const { return coderA_; }
   QComboBox* coderBCombo() const { return coderB_; }
+  QSpinBox* gridBox() const { return grid_; }  ///< grid width of kappa (ms)
   QTableWidget* agreementTable() const { return agreementTable_; }
   QTableWidget* confusionTable() const { return confusion_; }
   QCustomPlot* agreementPlot() const { return agreementPlot_; }

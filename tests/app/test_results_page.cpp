@@ -14,6 +14,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollBar>
+#include <QSpinBox>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -26,6 +28,8 @@
 #include "app/workbench/run_page.h"
 #include "app/workbench/trial_setup_panel.h"
 #include "sessions/csv_table.h"
+#include "sessions/database.h"
+#include "sessions/event_dao.h"
 #include "tests/app/support_results_study.h"
 #include "tests/app/support_workbench_fixture.h"
 
@@ -52,6 +56,20 @@ bool drawn(const QImage& image, int minimum = 500) {
 
 TEST_F(ResultsMode, PickSourceCheckTablesAndExport) {
   eiha::app::testing::buildResultsStudy(databasePath_.toStdString());
+  {
+    // Trial 1 gets a log: hide-face 0..1000, home 1000..2000, the partner hides
+    // 2100..3000: the proposals are a robot peek-a-boo turn [0,2000) and a human
+    // peek-a-boo turn [2100,3000). The other trials have no log: nothing proposed.
+    eiha::sessions::Database db;
+    db.openOrThrow(databasePath_.toStdString());
+    eiha::sessions::EventDao events(db.connection());
+    events.insert(1, 0, "action_start", 0, R"({"action":"hide-face"})");
+    events.insert(1, 1000, "action_end", 0, R"({"action":"hide-face"})");
+    events.insert(1, 1000, "action_start", 0, R"({"action":"home"})");
+    events.insert(1, 2000, "action_end", 0, R"({"action":"home"})");
+    events.insert(1, 2100, "partner_hide_start", 0, "{}");
+    events.insert(1, 3000, "partner_hide_end", 0, "{}");
+  }
   MainWindow window;
   window.runPage()->setup()->setDatabasePath(databasePath_);
   window.resize(1800, 1050);
@@ -103,23 +121,94 @@ TEST_F(ResultsMode, PickSourceCheckTablesAndExport) {
   EXPECT_EQ(cell(trials, 5, 5), QStringLiteral("300.0"));
   EXPECT_EQ(cell(trials, 0, 2), QStringLiteral("6"));          // human turns of trial 1
 
+  // Truncated as the reference: per behaviour the rows truncated, stm, none.
+  // Drumming none against truncated: [3,2; 0,5], P(x) = {10, 50, 50, 10}/120 for
+  // x = 0..3: one-sided P(x >= 3) = 10/120, two-sided (P <= 10/120) 20/120.
+  // Drumming stm: [3,2; 4,1], P(x) = {10, 50, 50, 10}/120 for x = 2..5: one-sided
+  // P(x >= 3) = 110/120, two-sided 1; difference of means 130 - 320.
+  QComboBox* reference = page->referenceCombo();
+  reference->setCurrentIndex(reference->findText(QStringLiteral("truncated")));
+  ASSERT_TRUE(page->report());
+  EXPECT_EQ(cell(summary, 0, 1), QStringLiteral("truncated"));
+  EXPECT_EQ(cell(summary, 0, 6), QStringLiteral("(reference)"));
+  EXPECT_EQ(cell(summary, 4, 1), QStringLiteral("stm"));
+  EXPECT_EQ(cell(summary, 4, 6), QStringLiteral("0.917"));
+  EXPECT_EQ(cell(summary, 4, 7), QStringLiteral("1.000"));
+  EXPECT_EQ(cell(summary, 4, 8), QStringLiteral("-190.0"));
+  EXPECT_EQ(cell(summary, 5, 1), QStringLiteral("none"));
+  EXPECT_EQ(cell(summary, 5, 6), QStringLiteral("0.083"));
+  EXPECT_EQ(cell(summary, 5, 7), QStringLiteral("0.167"));
+  EXPECT_TRUE(page->statusLabel()->text().contains(QStringLiteral("against truncated")));
+  reference->setCurrentIndex(reference->findText(QStringLiteral("stm")));
+  EXPECT_EQ(cell(summary, 5, 6), QStringLiteral("0.024"));
+
+  // The proposed turns as the source: no trial learns (trial 1 has one answered turn).
+  source->setCurrentIndex(source->findData(QStringLiteral("proposed")));
+  ASSERT_TRUE(page->report());
+  EXPECT_EQ(page->report()->results.trials.size(), 15u);
+  EXPECT_EQ(cell(summary, 0, 2), QStringLiteral("0/5"));
+  EXPECT_EQ(cell(summary, 1, 6), QStringLiteral("1.000"));  // [0,5; 0,5]
+  EXPECT_EQ(cell(summary, 1, 8), QStringLiteral("--"));
+  EXPECT_EQ(cell(page->trialsTable(), 0, 4), QStringLiteral("1 / 1"));
+  EXPECT_TRUE(page->statusLabel()->text().contains(QStringLiteral("turns proposed from the logs")));
+
   // Another source: ben coded the stm trials only.
   source->setCurrentIndex(source->findData(QStringLiteral("coder:ben")));
   EXPECT_EQ(page->summaryTable()->rowCount(), 2);
   EXPECT_TRUE(page->statusLabel()->text().contains(QStringLiteral("not coded by ben")));
   source->setCurrentIndex(source->findData(QStringLiteral("coder:anna")));
 
-  // Agreement of anna and ben on trial 1: ben's events are all 200 ms later, so
-  // every event matches at 500 ms (F1 1.000 in the "(all)" row).
+  // Agreement of anna and the proposals on trial 1 (the first trial listed): anna has
+  // 14 events, the proposals 2; only the robot turn [0,2000) matches (anna's human
+  // turns start at 10 s and later): robot P 1/1, R 1/4, F1 2/5; all P 1/2, R 1/14, F1 2/16.
+  EXPECT_EQ(page->agreementTrialCombo()->currentData().toLongLong(), 1);
   page->coderACombo()->setCurrentIndex(page->coderACombo()->findText(QStringLiteral("anna")));
-  page->coderBCombo()->setCurrentIndex(page->coderBCombo()->findText(QStringLiteral("ben")));
+  page->coderBCombo()->setCurrentIndex(page->coderBCombo()->findText(QStringLiteral("proposed")));
   ASSERT_TRUE(page->agreement());
   QTableWidget* agreement = page->agreementTable();
+  ASSERT_EQ(agreement->rowCount(), 5);  // the four labels anna coded, then (all)
+  EXPECT_EQ(cell(agreement, 3, 0), QStringLiteral("robot peek-a-boo turn"));
+  EXPECT_EQ(cell(agreement, 3, 2), QStringLiteral("4"));
+  EXPECT_EQ(cell(agreement, 3, 3), QStringLiteral("1"));
+  EXPECT_EQ(cell(agreement, 3, 7), QStringLiteral("0.400"));
+  EXPECT_EQ(cell(agreement, 4, 2), QStringLiteral("14"));
+  EXPECT_EQ(cell(agreement, 4, 3), QStringLiteral("2"));
+  EXPECT_EQ(cell(agreement, 4, 4), QStringLiteral("1"));
+  EXPECT_EQ(cell(agreement, 4, 5), QStringLiteral("0.500"));
+  EXPECT_EQ(cell(agreement, 4, 6), QStringLiteral("0.071"));
+  EXPECT_EQ(cell(agreement, 4, 7), QStringLiteral("0.125"));
+  // The same coding twice is refused.
+  QLabel* kappa = page->findChild<QLabel*>(QStringLiteral("agreementKappa"));
+  page->coderBCombo()->setCurrentIndex(page->coderBCombo()->findText(QStringLiteral("anna")));
+  EXPECT_FALSE(page->agreement());
+  EXPECT_EQ(kappa->text(), QStringLiteral("Choose two different codings."));
+
+  // Agreement of anna and ben on trial 1: ben's events are all 200 ms later, so
+  // every event matches at 500 ms (F1 1.000 in the "(all)" row).
+  page->coderBCombo()->setCurrentIndex(page->coderBCombo()->findText(QStringLiteral("ben")));
+  ASSERT_TRUE(page->agreement());
   ASSERT_GT(agreement->rowCount(), 1);
   EXPECT_EQ(cell(agreement, agreement->rowCount() - 1, 0), QStringLiteral("(all)"));
   EXPECT_EQ(cell(agreement, agreement->rowCount() - 1, 7), QStringLiteral("1.000"));
-  EXPECT_TRUE(page->findChild<QLabel*>(QStringLiteral("agreementKappa"))->text().contains(QStringLiteral("100 ms grid")));
-  EXPECT_GT(page->confusionTable()->rowCount(), 1);
+  // Overall kappa 0.898, observed 44 cells of 6000 apart (0.99267), chance 0.92842
+  // (worked out in test_results_study.cpp, ResultsAndAgreementCommands).
+  EXPECT_TRUE(kappa->text().contains(QStringLiteral("Cohen's kappa 0.898 (100 ms grid, 6000 cells; observed 0.9927, chance 0.9284)")))
+      << kappa->text().toStdString();
+  // The kappa column says its grid, and follows the grid box.
+  EXPECT_EQ(agreement->horizontalHeaderItem(1)->text(), QStringLiteral("Kappa\n(100 ms grid)"));
+  page->gridBox()->setValue(200);
+  EXPECT_EQ(agreement->horizontalHeaderItem(1)->text(), QStringLiteral("Kappa\n(200 ms grid)"));
+  EXPECT_TRUE(kappa->text().contains(QStringLiteral("(200 ms grid, 3000 cells;"))) << kappa->text().toStdString();
+  page->gridBox()->setValue(100);
+  EXPECT_EQ(agreement->horizontalHeaderItem(1)->text(), QStringLiteral("Kappa\n(100 ms grid)"));
+  // The confusion matrix fits its pane: the five categories without a horizontal scroll bar.
+  QTableWidget* confusion = page->confusionTable();
+  EXPECT_EQ(confusion->columnCount(), 5);
+  EXPECT_EQ(confusion->horizontalHeaderItem(0)->text(), QStringLiteral("B: human\ndrumming turn"));
+  page->views()->setCurrentIndex(1);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(confusion->horizontalScrollBar()->maximum(), 0);
+  page->views()->setCurrentIndex(0);
 
   // Exports.
   const QString out = directory_.filePath(QStringLiteral("export"));

@@ -17,6 +17,7 @@
 #include "sessions/annotation_dao.h"
 #include "sessions/csv_table.h"
 #include "sessions/database.h"
+#include "sessions/event_dao.h"
 #include "sessions/trial_dao.h"
 #include "tests/app/support_results_study.h"
 
@@ -242,6 +243,86 @@ TEST(ResultsAgreement, TwoCodersOfOneTrialByHand) {
   }
 }
 
+// A coder against the turns proposed from a trial's recorded log ('proposed'
+// as coder B). The log (5 s trial): hide-face 1000..2000, home 2000..3000, the
+// partner hides 2200..3800: proposals robot peek-a-boo turn [1000,3000) and
+// human peek-a-boo turn [2200,3800). anna coded the robot turn exactly, the
+// human turn as [2500,4000) and one more human turn [4200,4600); her row with
+// source "proposed" is a proposal, not her coding, and is left out.
+//
+// Grid 100 ms, 50 cells (centres 50..4950); categories human, human + robot,
+// robot, (none). Cells 0-9 none/none, 10-21 r/r, 22-24 r/(h + r), 25-29
+// (h + r)/(h + r), 30-37 h/h, 38-39 h/none, 40-41 none/none, 42-45 h/none,
+// 46-49 none/none. Confusion rows anna, columns proposed:
+//   h: 8 0 0 6   h + r: 0 5 0 0   r: 0 3 12 0   none: 0 0 0 16
+// p_o = 41/50 = 0.82; rows (14,5,15,16), columns (8,8,12,22):
+// p_e = (112 + 40 + 180 + 352) / 2500 = 0.2736; kappa = 0.5464 / 0.7264 = 683/908.
+// Label human: both 13 (25-37), only anna 6, only proposed 3 (22-24), neither 28:
+// p_e = .38 * .32 + .62 * .68 = 0.5432, kappa = 0.2768 / 0.4568 = 346/571.
+// Label robot: the same 20 cells: kappa 1.
+// Events (500 ms): robot matches (0, 0); anna's [2500,4000) matches the proposed
+// human turn (starts 300, ends 200 apart), [4200,4600) does not: human P 1/1, R 1/2,
+// F1 2/3; overall anna 3, proposed 2, matched 2: P 1, R 2/3, F1 4/5. At 250 ms the
+// human turns no longer match: matched 1, F1 2/5.
+TEST(ResultsAgreement, CoderAgainstTheProposedTurnsOfARecordedTrial) {
+  QTemporaryDir dir;
+  sessions::Database db;
+  db.openOrThrow(dir.filePath("proposed.sqlite").toStdString());
+  sessions::TrialDao trials(db.connection());
+  const int64_t id = trials.insert({"agreement", "P03", "stm", "{}", 1, "{}", ""}, "");
+  sessions::EventDao events(db.connection());
+  events.insert(id, 1000, "action_start", 0, R"({"action":"hide-face"})");
+  events.insert(id, 2000, "action_end", 0, R"({"action":"hide-face"})");
+  events.insert(id, 2000, "action_start", 0, R"({"action":"home"})");
+  events.insert(id, 2200, "partner_hide_start", 0, "{}");
+  events.insert(id, 3000, "action_end", 0, R"({"action":"home"})");
+  events.insert(id, 3800, "partner_hide_end", 0, "{}");
+  trials.finish(id, {"complete", "", 5000});
+  sessions::AnnotationDao annotations(db.connection());
+  const std::string robot = "robot peek-a-boo turn", human = "human peek-a-boo turn";
+  annotations.insert({0, id, "anna", "turns", robot, 1000, 3000, "manual", "", ""});
+  annotations.insert({0, id, "anna", "turns", human, 2500, 4000, "manual", "", ""});
+  annotations.insert({0, id, "anna", "turns", human, 4200, 4600, "manual", "", ""});
+  annotations.insert({0, id, "anna", "turns", robot, 4000, 4900, "proposed", "", ""});
+
+  const app::TrialAgreement a = app::trialAgreement(db, id, "anna", app::kProposedCoder);
+  EXPECT_EQ(a.coderB, "proposed");
+  EXPECT_EQ(a.grid.span_ms, 5000);
+  EXPECT_EQ(a.grid.categories, (std::vector<std::string>{human, human + " + " + robot, robot, "(none)"}));
+  EXPECT_EQ(a.grid.confusion,
+            (std::vector<std::vector<int64_t>>{{8, 0, 0, 6}, {0, 5, 0, 0}, {0, 3, 12, 0}, {0, 0, 0, 16}}));
+  EXPECT_NEAR(a.grid.overall.observedAgreement, 0.82, 1e-12);
+  EXPECT_NEAR(a.grid.overall.chanceAgreement, 0.2736, 1e-12);
+  EXPECT_NEAR(*a.grid.overall.kappa, 683.0 / 908.0, 1e-12);
+  EXPECT_NEAR(*a.grid.kappaOf(human).kappa, 346.0 / 571.0, 1e-12);
+  EXPECT_NEAR(*a.grid.kappaOf(robot).kappa, 1.0, 1e-12);
+  ASSERT_EQ(a.events.labels.size(), 2u);
+  const core::LabelEventAgreement& h = a.events.labels[0];
+  EXPECT_EQ(h.label, human);
+  EXPECT_EQ(h.eventsA, 2);
+  EXPECT_EQ(h.eventsB, 1);
+  EXPECT_EQ(h.matched, 1);
+  EXPECT_NEAR(*h.precision, 1.0, 1e-12);
+  EXPECT_NEAR(*h.recall, 0.5, 1e-12);
+  EXPECT_NEAR(*h.f1, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(*a.events.labels[1].f1, 1.0, 1e-12);
+  EXPECT_EQ(a.events.overall.eventsA, 3);
+  EXPECT_EQ(a.events.overall.eventsB, 2);
+  EXPECT_NEAR(*a.events.overall.precision, 1.0, 1e-12);
+  EXPECT_NEAR(*a.events.overall.recall, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(*a.events.overall.f1, 0.8, 1e-12);
+  EXPECT_NEAR(*app::trialAgreement(db, id, "anna", app::kProposedCoder, 100, 250).events.overall.f1, 0.4, 1e-12);
+  const std::string text = app::formatAgreement(a);
+  EXPECT_NE(text.find("Cohen's kappa overall 0.752 (100 ms grid), observed agreement 0.8200, chance 0.2736"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("human peek-a-boo turn     0.606      2    1    1        1.000      0.500   0.667"),
+            std::string::npos)
+      << text;
+  // The proposals as coder A: precision and recall swap.
+  EXPECT_NEAR(*app::trialAgreement(db, id, app::kProposedCoder, "anna").events.overall.recall, 1.0, 1e-12);
+}
+
 // A simulated study recorded by the experiment runner is analysed from its
 // logs the same way: the outcome of every trial equals what the experiment
 // computed while it ran (3 conditions x 1 trial x 3 simulated minutes).
@@ -314,8 +395,32 @@ TEST_F(ResultsStudy, ResultsAndAgreementCommands) {
   process.start(eiha, {"agreement", "--db", QString::fromStdString(path_), "--trial", "1", "--coders", "anna,ben"});
   ASSERT_TRUE(process.waitForFinished(20000));
   EXPECT_EQ(process.exitCode(), 0) << process.readAllStandardError().toStdString();
-  // Every event of ben is 200 ms after anna's: all match at 500 ms.
-  EXPECT_NE(process.readAllStandardOutput().toStdString().find("(all)"), std::string::npos);
+  // Every event of ben is 200 ms after anna's: all match at 500 ms (P = R = F1 = 1).
+  // 6000 cells of 100 ms. Per label, each 1 s human turn covers 10 cells, ben's 8 of
+  // them: human (either game, 3 turns) both 24, one only 6 + 6, neither 5964:
+  // p_o 0.998, p_e = 0.005^2 + 0.995^2 = 0.99005, kappa 0.00795 / 0.00995 = 0.799.
+  // Robot (4 turns of 20 cells, 18 shared) both 72, 8 + 8, neither 5912: p_o 5984/6000,
+  // p_e = (80/6000)^2 + (5920/6000)^2 = 0.97369, kappa 0.899. Overall: per game 4 cells
+  // apart at the unanswered turn and 6 at each answered one (A robot / B none, A human /
+  // B robot, A none / B human): 44 of 6000, p_o 0.99267; p_e from the margins 0.92842.
+  const std::string agreementOut = process.readAllStandardOutput().toStdString();
+  EXPECT_NE(agreementOut.find("Cohen's kappa overall 0.898 (100 ms grid), observed agreement 0.9927, chance 0.9284"),
+            std::string::npos)
+      << agreementOut;
+  for (const char* row : {"human drumming turn       0.799      3    3    3        1.000      1.000   1.000",
+                          "human peek-a-boo turn     0.799      3    3    3        1.000      1.000   1.000",
+                          "robot drumming turn       0.899      4    4    4        1.000      1.000   1.000",
+                          "robot peek-a-boo turn     0.899      4    4    4        1.000      1.000   1.000",
+                          "(all)                     0.898      14   14   14       1.000      1.000   1.000"})
+    EXPECT_NE(agreementOut.find(row), std::string::npos) << row << "\n" << agreementOut;
+  // A coding against itself is refused, as the window does.
+  for (const char* same : {"anna,anna", "proposed,proposed"}) {
+    process.start(eiha, {"agreement", "--db", QString::fromStdString(path_), "--trial", "1", "--coders", same});
+    ASSERT_TRUE(process.waitForFinished(20000));
+    EXPECT_NE(process.exitCode(), 0) << same;
+    const std::string err = process.readAllStandardError().toStdString();
+    EXPECT_NE(err.find(std::string("--coders '") + same + "': the same coding twice"), std::string::npos) << err;
+  }
 }
 
 }  // namespace
@@ -340,4 +445,15 @@ TEST(ResultsTables, TheConditionColumnFitsTheLongestName) {
   EXPECT_NE(text.find(header), std::string::npos) << text;
   EXPECT_NE(text.find("peekaboo  stm.mem_length_s=12.5  0/1      "), std::string::npos) << text;
   EXPECT_NE(text.find("peekaboo  stm.mem_length_s=1     0/1      "), std::string::npos) << text;
+}
+
+// Observed and chance agreement never read as a perfect 1 unless they are.
+TEST(ResultsTables, AgreementSharesAreNotRoundedUpToOne) {
+  EXPECT_EQ(app::formatShare(0.82), "0.8200");
+  EXPECT_EQ(app::formatShare(0.99967), "0.9997");
+  EXPECT_EQ(app::formatShare(0.99996), "0.99996");
+  EXPECT_EQ(app::formatShare(5999.0 / 6000.0), "0.9998");
+  EXPECT_EQ(app::formatShare(1.0 - 1e-12), "0.999999999");
+  EXPECT_EQ(app::formatShare(1.0), "1.0000");
+  EXPECT_EQ(app::formatShare(0.0), "0.0000");
 }
