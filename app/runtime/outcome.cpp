@@ -94,7 +94,8 @@ std::string formatExperimentTables(const ExperimentResults& results, int samples
   }
 
   out << "\nDifference of mean learning time against " << reference << " (mean(condition) - mean(" << reference
-      << "), successful trials; randomised permutation test, " << samples << " samples, two-sided)\n";
+      << "), successful trials; randomised permutation test, " << samples << " samples, seed " << seed
+      << ", two-sided)\n";
   out << pad("behaviour", 10) << pad("condition", 11) << pad("avg diff (s)", 14) << "p\n";
   for (Behaviour b : {Behaviour::Peekaboo, Behaviour::Drumming}) {
     for (const std::string& c : conditions) {

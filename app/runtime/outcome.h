@@ -15,7 +15,12 @@ std::string formatTrialSummary(const TrialResult& result);
 /// the first condition (STM; one-sided "first better" and two-sided), the
 /// per-trial learning times (X = not learned) with their means, and the
 /// difference of mean learning time against the first condition with the
-/// permutation test's p (`samples` relabellings, seeded from `seed`).
+/// permutation test's p (`samples` relabellings; behaviour b and the i-th
+/// condition seeded with deriveSeed(seed, 1000 b + i); both in the heading).
+/// The learning times are pooled in trial order (index within the condition),
+/// so `eiha results` on the recorded database gives the same Fisher p and
+/// outcomes always, the same permutation p only when its trial ids follow that
+/// order and its conditions are in the same order (docs/results.md).
 std::string formatExperimentTables(const ExperimentResults& results, int samples = 1000, uint64_t seed = 1);
 
 /// One CSV row per trial (header first): condition, trial, seed, status,

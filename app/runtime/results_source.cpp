@@ -22,12 +22,18 @@ namespace {
 
 const char* kProposedSource = "proposed";  // AnnotationRow::source of a proposal not yet accepted
 
-core::InteractionLog trialLog(sessions::Database& db, int64_t trialId) {
-  std::vector<core::TrialEvent> events;
-  for (const auto& e : sessions::EventDao(db.connection()).events(trialId))
-    events.push_back({e.t_ms, e.kind, e.value, e.detailJson});
+/// The trial's log with an action or turn still open at the end closed at the
+/// trial's end (end_ms, ms since its start; the last event when later or unknown),
+/// as the running trial closed it for the outcome it recorded.
+core::InteractionLog trialLog(sessions::Database& db, int64_t trialId, std::optional<int64_t> end_ms) {
+  core::InteractionLogBuilder builder;
+  int64_t last_ms = end_ms.value_or(0);
   try {
-    return core::InteractionLog::fromEvents(events);
+    for (const auto& e : sessions::EventDao(db.connection()).events(trialId)) {
+      builder.add({e.t_ms, e.kind, e.value, e.detailJson});
+      last_ms = std::max(last_ms, e.t_ms);
+    }
+    return builder.closedAt(last_ms);
   } catch (const std::exception& e) {
     throw std::runtime_error("trial " + std::to_string(trialId) + " in " + db.path() + ": " + e.what());
   }
@@ -149,7 +155,8 @@ StudyReport buildStudyReport(sessions::Database& db, const ResultsRequest& reque
   report.databasePath = db.path();
   const ResultsSource& source = request.source;
   std::vector<core::TrialResultRow> rows;
-  for (const sessions::TrialRow& trial : sessions::TrialDao(db.connection()).all()) {
+  for (const sessions::TrialSummary& summary : sessions::TrialDao(db.connection()).summaries()) {
+    const sessions::TrialRow& trial = summary.trial;
     if (request.studyName && trial.study != *request.studyName) continue;
     if (trial.status != "complete") {
       report.excluded.push_back({trial.id, trial.condition, "status " + trial.status});
@@ -158,7 +165,7 @@ StudyReport buildStudyReport(sessions::Database& db, const ResultsRequest& reque
     core::TrialResultRow row;
     switch (source.kind) {
       case ResultsSource::Kind::Logs:
-        row = rowFromLogs(trialLog(db, trial.id));
+        row = rowFromLogs(trialLog(db, trial.id, summary.duration_ms));
         break;
       case ResultsSource::Kind::Proposed:
         row = rowFromCoding(proposedEvents(db, trial.id));

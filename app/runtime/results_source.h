@@ -58,7 +58,9 @@ struct StudyReport {
 
 /// Analyses every complete trial of the database (of request.studyName when
 /// given) by the paper's criterion on the chosen source: the logs
-/// (core::analyseTurns on the recorded events), or coded turns
+/// (core::analyseTurns on the recorded events; an action or turn still open
+/// at the end is closed at the trial's recorded end, as the running trial
+/// closed it for its outcome), or coded turns
 /// (core::analyseCodedTurns) from a coder's annotations, the consensus of two
 /// coders (core::consensusEvents) or the turns proposed from the logs.
 /// Trials that are not complete, or that the chosen coders did not code, are

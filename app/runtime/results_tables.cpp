@@ -32,12 +32,12 @@ std::string kappaText(const core::KappaResult& k) { return k.kappa ? fmt("%.3f",
 std::string formatP(const std::optional<double>& p) { return optionalNumber(p, "%.3f"); }
 
 std::string formatShare(double share) {
-  for (int decimals = 4; decimals < 9; ++decimals) {
+  for (int decimals = 4; decimals <= 9; ++decimals) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.*f", decimals, share);
     if (share >= 1.0 || std::strtod(buffer, nullptr) < 1.0) return buffer;
   }
-  return fmt("%.9f", share);
+  return "0.999999999";  // closer to 1 than 9 decimals show, and still not 1
 }
 
 std::string formatStudyReport(const StudyReport& report) {

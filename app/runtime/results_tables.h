@@ -12,7 +12,8 @@ std::string formatP(const std::optional<double>& p);
 
 /// An agreement share in [0, 1] (observed or chance agreement) with 4 decimals,
 /// or as many more (up to 9) as keep a value below 1 from reading as 1:
-/// 0.82 -> "0.8200", 0.99967 -> "0.9997", 0.999996 -> "0.999996", 1 -> "1.0000".
+/// 0.82 -> "0.8200", 0.99967 -> "0.9997", 0.999996 -> "0.999996", 1 -> "1.0000"
+/// (a value closer to 1 than 9 decimals show: "0.999999999").
 std::string formatShare(double share);
 
 /// The plain-text tables `eiha results` prints: source and settings; per

@@ -12,8 +12,10 @@
 #include <cmath>
 
 #include "app/runtime/experiment.h"
+#include "app/runtime/outcome.h"
 #include "app/runtime/results_source.h"
 #include "app/runtime/results_tables.h"
+#include "app/runtime/text_format.h"
 #include "sessions/annotation_dao.h"
 #include "sessions/csv_table.h"
 #include "sessions/database.h"
@@ -362,6 +364,87 @@ TEST(ResultsSimulated, ExperimentDatabaseFromTheLogs) {
     for (int b = 0; b < core::kBehaviourCount; ++b)
       EXPECT_EQ(row.behaviours[b].learned, fromLogs->behaviours[b].learned) << "trial " << row.trialId << " " << b;
   }
+}
+
+// `eiha experiment` and `eiha results` on the database the experiment recorded
+// (2 jobs: trial ids in the order trials were recorded, not the trial order):
+// the counts, Fisher p and mean learning times always agree; the permutation p
+// agrees when the times are pooled in the same order. 3 trials x 5 min of the
+// fast robot, seed 2 (some trials learn; the values are whatever the run gives,
+// the test compares the two paths).
+TEST(ResultsSimulated, ExperimentAndResultsAgreeOnFisherAndOutcomes) {
+  using app::text::fmt;
+  using app::text::pad;
+  QTemporaryDir dir;
+  app::ExperimentConfig config;
+  config.trials = 3;
+  config.minutes = 5.0;
+  config.seed = 2;
+  config.jobs = 2;
+  config.robotProfile = "fast";
+  config.dbPath = dir.filePath("sim.sqlite").toStdString();
+  const app::ExperimentResults experiment = app::runExperiment(config);
+  const std::string tables = app::formatExperimentTables(experiment, 1000, config.seed);
+  // The heading names the samples and the seed the permutation tests used.
+  EXPECT_NE(tables.find("randomised permutation test, 1000 samples, seed 2, two-sided)"), std::string::npos) << tables;
+
+  sessions::Database db;
+  db.openOrThrow(config.dbPath);
+  ResultsRequest request;
+  request.study.seed = config.seed;
+  const app::StudyReport report = app::buildStudyReport(db, request);
+  ASSERT_EQ(report.results.conditions, config.conditions);
+  int learned = 0;
+  for (Behaviour b : {Behaviour::Peekaboo, Behaviour::Drumming}) {
+    const std::string name(core::ActionRepertoire::behaviourName(b));
+    for (const auto& s : report.results.summaries[static_cast<size_t>(b)]) {
+      learned += s.successes;
+      std::string row = pad(name, 10) + pad(s.condition, 11) +
+                        pad(std::to_string(s.successes) + "/" + std::to_string(s.trials), 9) +
+                        pad(fmt("%.0f%%", s.percent), 9);
+      row += s.fisher ? pad(fmt("%.3f", s.fisher->greater), 42) + fmt("%.3f", s.fisher->twoSided) : pad("-", 42) + "-";
+      EXPECT_NE(tables.find(row + "\n"), std::string::npos) << row << "\n" << tables;
+      const std::string mean = s.meanTime_s ? fmt("%.1f", *s.meanTime_s) : "-";
+      EXPECT_NE(tables.find(" mean " + mean + "\n"), std::string::npos) << name << " " << s.condition << " " << mean;
+    }
+  }
+  EXPECT_GT(learned, 0) << tables;
+  // Every trial's outcome as the experiment computed it while it ran, learning time
+  // included. (Truncated trial 2 of this run learns both games and stops at 250.8 s
+  // with the robot's closing home still moving: that turn ends at the trial's end,
+  // 250.8 s, not at the last logged event, 250.73 s.)
+  for (const auto& trial : experiment.trials) {
+    const auto row = std::find_if(report.results.trials.begin(), report.results.trials.end(),
+                                  [&](const core::TrialResultRow& r) { return r.trialId == *trial.trialId; });
+    ASSERT_NE(row, report.results.trials.end());
+    for (int b = 0; b < core::kBehaviourCount; ++b) {
+      EXPECT_EQ(row->behaviours[b].learned, trial.outcomes[b].learned) << "trial " << row->trialId << " " << b;
+      EXPECT_EQ(row->behaviours[b].learningTime_s, trial.outcomes[b].learningTime_s) << "trial " << row->trialId;
+    }
+  }
+
+  // The experiment's trials in its own order (condition-major, trial index) as
+  // the rows, numbered so: the results' permutation p equals the experiment's.
+  std::vector<core::TrialResultRow> inTrialOrder;
+  for (const auto& trial : experiment.trials) {
+    core::TrialResultRow row;
+    row.trialId = static_cast<int64_t>(inTrialOrder.size()) + 1;
+    row.condition = trial.condition;
+    for (int b = 0; b < core::kBehaviourCount; ++b)
+      row.behaviours[b] = {trial.outcomes[b].learned, trial.outcomes[b].learningTime_s, trial.outcomes[b].robotTurns,
+                           trial.outcomes[b].answeredTurns, trial.outcomes[b].longestRun};
+    inTrialOrder.push_back(row);
+  }
+  const core::StudyResults ordered = core::buildStudyResults(inTrialOrder, request.study);
+  for (Behaviour b : {Behaviour::Peekaboo, Behaviour::Drumming})
+    for (const auto& s : ordered.summaries[static_cast<size_t>(b)]) {
+      if (s.condition == "stm") continue;
+      const std::string row = pad(std::string(core::ActionRepertoire::behaviourName(b)), 10) + pad(s.condition, 11) +
+                              (s.permutation ? pad(fmt("%.1f", s.permutation->meanDifference), 14) +
+                                                   fmt("%.3f", s.permutation->pTwoSided)
+                                             : pad("--", 14) + "--");
+      EXPECT_NE(tables.find(row + "\n"), std::string::npos) << row << "\n" << tables;
+    }
 }
 
 // The command line on the study: the table, the CSV pair and the plots as PNG and PDF.
