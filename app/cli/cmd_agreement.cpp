@@ -47,7 +47,8 @@ int agreementCommand(const std::vector<std::string>& args) {
   if (tolerance < 0) throw UsageError("--tolerance-ms must be >= 0");
   sessions::Database db;
   db.openOrThrow(databaseOption(options, app::defaultDatabasePath()));
-  const app::TrialAgreement agreement = app::trialAgreement(db, options.getInt("trial"), coderA, coderB, grid, tolerance);
+  const app::TrialAgreement agreement =
+      app::trialAgreement(db, options.getInt("trial"), coderA, coderB, grid, tolerance);
   std::cout << app::formatAgreement(agreement);
   if (const auto csv = options.optional("csv")) {
     app::agreementCsv(agreement).write(*csv);

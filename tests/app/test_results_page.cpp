@@ -13,11 +13,11 @@
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProcess>
 #include <QPushButton>
 #include <QScrollBar>
-#include <QSpinBox>
-#include <QProcess>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -192,7 +192,8 @@ TEST_F(ResultsMode, PickSourceCheckTablesAndExport) {
   EXPECT_EQ(cell(agreement, agreement->rowCount() - 1, 7), QStringLiteral("1.000"));
   // Overall kappa 0.898, observed 44 cells of 6000 apart (0.99267), chance 0.92842
   // (worked out in test_results_study.cpp, ResultsAndAgreementCommands).
-  EXPECT_TRUE(kappa->text().contains(QStringLiteral("Cohen's kappa 0.898 (100 ms grid, 6000 cells; observed 0.9927, chance 0.9284)")))
+  EXPECT_TRUE(kappa->text().contains(
+      QStringLiteral("Cohen's kappa 0.898 (100 ms grid, 6000 cells; observed 0.9927, chance 0.9284)")))
       << kappa->text().toStdString();
   // The kappa column says its grid, and follows the grid box.
   EXPECT_EQ(agreement->horizontalHeaderItem(1)->text(), QStringLiteral("Kappa\n(100 ms grid)"));

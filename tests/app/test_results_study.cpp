@@ -439,10 +439,10 @@ TEST(ResultsSimulated, ExperimentAndResultsAgreeOnFisherAndOutcomes) {
   for (Behaviour b : {Behaviour::Peekaboo, Behaviour::Drumming})
     for (const auto& s : ordered.summaries[static_cast<size_t>(b)]) {
       if (s.condition == "stm") continue;
-      const std::string row = pad(std::string(core::ActionRepertoire::behaviourName(b)), 10) + pad(s.condition, 11) +
-                              (s.permutation ? pad(fmt("%.1f", s.permutation->meanDifference), 14) +
-                                                   fmt("%.3f", s.permutation->pTwoSided)
-                                             : pad("--", 14) + "--");
+      const std::string row =
+          pad(std::string(core::ActionRepertoire::behaviourName(b)), 10) + pad(s.condition, 11) +
+          (s.permutation ? pad(fmt("%.1f", s.permutation->meanDifference), 14) + fmt("%.3f", s.permutation->pTwoSided)
+                         : pad("--", 14) + "--");
       EXPECT_NE(tables.find(row + "\n"), std::string::npos) << row << "\n" << tables;
     }
 }
