@@ -26,14 +26,11 @@ const char* kProposedSource = "proposed";  // AnnotationRow::source of a proposa
 /// trial's end (end_ms, ms since its start; the last event when later or unknown),
 /// as the running trial closed it for the outcome it recorded.
 core::InteractionLog trialLog(sessions::Database& db, int64_t trialId, std::optional<int64_t> end_ms) {
-  core::InteractionLogBuilder builder;
-  int64_t last_ms = end_ms.value_or(0);
+  std::vector<core::TrialEvent> events;
+  for (const auto& e : sessions::EventDao(db.connection()).events(trialId))
+    events.push_back({e.t_ms, e.kind, e.value, e.detailJson});
   try {
-    for (const auto& e : sessions::EventDao(db.connection()).events(trialId)) {
-      builder.add({e.t_ms, e.kind, e.value, e.detailJson});
-      last_ms = std::max(last_ms, e.t_ms);
-    }
-    return builder.closedAt(last_ms);
+    return core::InteractionLog::fromEvents(events, end_ms.value_or(0));
   } catch (const std::exception& e) {
     throw std::runtime_error("trial " + std::to_string(trialId) + " in " + db.path() + ": " + e.what());
   }

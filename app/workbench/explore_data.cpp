@@ -52,7 +52,9 @@ std::shared_ptr<ExploreData> loadExploreData(const std::string& databasePath, in
   for (const auto& e : data->events) events.push_back({e.t_ms, e.kind, e.value, e.detailJson});
   data->blocks = blocksOfEvents(events);
   try {
-    const core::TurnAnalysis analysis = core::analyseTurns(core::InteractionLog::fromEvents(events));
+    // Turns still open at the end close at the last frame, as the running trial closed them.
+    const int64_t end_ms = data->frames.empty() ? 0 : data->frames.back().t_ms;
+    const core::TurnAnalysis analysis = core::analyseTurns(core::InteractionLog::fromEvents(events, end_ms));
     data->turns = turnBlocks(analysis);
     data->learned = learnedMarkers(analysis);
   } catch (const std::exception&) {

@@ -93,9 +93,9 @@ InteractionLog InteractionLogBuilder::closedAt(int64_t t_ms) const {
   return log;
 }
 
-InteractionLog InteractionLog::fromEvents(const std::vector<TrialEvent>& events) {
+InteractionLog InteractionLog::fromEvents(const std::vector<TrialEvent>& events, int64_t end_ms) {
   InteractionLogBuilder builder;
-  int64_t last_ms = 0;
+  int64_t last_ms = end_ms;
   for (const TrialEvent& e : events) {
     builder.add(e);
     last_ms = std::max(last_ms, e.t_ms);

@@ -40,9 +40,11 @@ struct InteractionLog {
   /// {"action":"<name>"}, partner_hide_start / partner_hide_end and
   /// partner_drum_start / partner_drum_end. Other kinds are ignored. An
   /// action_start closes a still-open previous action at its own time; an
-  /// unfinished turn at the end of the log is closed at the last event time.
+  /// unfinished turn at the end of the log is closed at the last event time, or at
+  /// `end_ms` (the trial's end, ms since its start) when that is later: the running
+  /// trial closes them at its last frame.
   /// Throws std::invalid_argument naming the event when an action name is unknown.
-  static InteractionLog fromEvents(const std::vector<TrialEvent>& events);
+  static InteractionLog fromEvents(const std::vector<TrialEvent>& events, int64_t end_ms = 0);
 };
 
 /// Incremental form of InteractionLog::fromEvents for a running trial: feed

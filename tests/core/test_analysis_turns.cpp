@@ -232,6 +232,12 @@ TEST(InteractionLog, FromTrialEvents) {
   ASSERT_EQ(log.humanTurns.size(), 2u);
   EXPECT_EQ(log.humanTurns[0], (HumanTurnRecord{Behaviour::Peekaboo, 2200, 3400}));
   EXPECT_EQ(log.humanTurns[1], (HumanTurnRecord{Behaviour::Drumming, 3500, 3500}));
+  // Given the trial's end (its last frame at 4100 ms), the open action and turn close there;
+  // an end before the last event changes nothing.
+  const InteractionLog ended = InteractionLog::fromEvents(events, 4100);
+  EXPECT_EQ(ended.actions[3], (RobotActionRecord{ActionId::StartDrum, 2300, 4100}));
+  EXPECT_EQ(ended.humanTurns[1], (HumanTurnRecord{Behaviour::Drumming, 3500, 4100}));
+  EXPECT_EQ(InteractionLog::fromEvents(events, 3000).actions[3], (RobotActionRecord{ActionId::StartDrum, 2300, 3500}));
   EXPECT_THROW(InteractionLog::fromEvents({{0, "action_start", 0, R"({"action":"juggle"})"}}), std::invalid_argument);
   EXPECT_EQ(jsonStringField(R"({"source": "robot", "action":"drum-hit"})", "action"), "drum-hit");
 }
