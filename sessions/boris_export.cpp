@@ -1,12 +1,14 @@
 #include "sessions/boris_export.h"
 
 #include <QDateTime>
+#include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -32,6 +34,9 @@ struct Behaviour {
   std::string code, type, key, colour;
 };
 
+/// The frame rate written for a video whose rate is unknown (BORIS needs one): the recorder's 10 Hz.
+constexpr int kUnknownFps = 10;
+
 void addBehaviour(std::vector<Behaviour>& behaviours, Behaviour b) {
   for (const Behaviour& known : behaviours)
     if (known.code == b.code) return;
@@ -49,8 +54,13 @@ ExportResult BorisExport::exportTrial(int64_t trialId, const std::string& path, 
   if (videos.size() > 8) videos.resize(8);  // BORIS has 8 players
   ExportResult result;
   const std::vector<int64_t> frameTimes = videos.empty() ? std::vector<int64_t>{} : videos.front().frameTimes;
+  // The first video's frame at a trial time: from its frame list, or (an external video) from its frame rate.
   auto frameIndex = [&](int64_t t_ms) -> QJsonValue {
-    if (frameTimes.empty()) return QString("NA");
+    if (frameTimes.empty()) {
+      if (videos.empty() || !videos.front().measured || !videos.front().fps) return QString("NA");
+      const double videoTime_s = (t_ms - videos.front().offset_ms) / 1000.0;
+      return static_cast<qint64>(std::max(0.0, std::floor(videoTime_s * *videos.front().fps + 1e-6)));
+    }
     auto it = std::upper_bound(frameTimes.begin(), frameTimes.end(), t_ms);
     return static_cast<qint64>(it == frameTimes.begin() ? 0 : (it - frameTimes.begin()) - 1);
   };
@@ -109,15 +119,21 @@ ExportResult BorisExport::exportTrial(int64_t trialId, const std::string& path, 
   QJsonObject files;
   for (int player = 1; player <= 8; ++player) files[QString::number(player)] = QJsonArray();
   QJsonObject length, fps, hasVideo, hasAudio, offsets;
+  const QDir projectFolder = QFileInfo(qs(path)).absoluteDir();
   for (size_t i = 0; i < videos.size(); ++i) {
     const TrialVideo& v = videos[i];
     const std::string placed = placeMedia(v, path, options, result);
-    // BORIS finds a bare file name in the project's folder; elsewhere it needs the full path.
-    const QString named = options.withMedia ? QFileInfo(qs(placed)).fileName() : qs(placed);
+    // Relative to the project's folder, where BORIS resolves a relative media path
+    // (project_functions.full_path); absolute only where no relative path exists.
+    const QString named = projectFolder.relativeFilePath(qs(placed));
     const QString player = QString::number(i + 1);
     files[player] = QJsonArray{named};
+    if (!v.measured && QFileInfo::exists(qs(placed)))
+      result.warnings.push_back("cannot read the frame count and rate of " + placed + " (not a video OpenCV opens); " +
+                                "the project gives it length 0 and " + std::to_string(kUnknownFps) +
+                                " frames/s: correct them in BORIS's observation window");
     length[named] = v.duration_ms / 1000.0;
-    fps[named] = v.fps.value_or(10.0);
+    fps[named] = v.fps.value_or(kUnknownFps);
     hasVideo[named] = true;
     hasAudio[named] = false;
     offsets[player] = (v.offset_ms - videos.front().offset_ms) / 1000.0;

@@ -117,11 +117,19 @@ ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, cons
     xml.writeAttribute("MIME_TYPE", "video/*");
     const QString relative = eafFolder.relativeFilePath(absolute);
     xml.writeAttribute("RELATIVE_MEDIA_URL", relative.startsWith("../") ? relative : "./" + relative);
-    // TIME_ORIGIN: the media time (ms) at annotation time 0 (= trial start).
+    // TIME_ORIGIN: the media time (ms) at annotation time 0 (= trial start). With
+    // trial_ms = video_ms + offset_ms, trial time 0 is video time -offset_ms: a
+    // video that started before the trial (offset < 0) has TIME_ORIGIN -offset.
     if (v.offset_ms < 0) xml.writeAttribute("TIME_ORIGIN", QString::number(-v.offset_ms));
-    if (v.offset_ms > 0)
-      result.warnings.push_back(absolute.toStdString() + " starts " + std::to_string(v.offset_ms) +
-                                " ms after the trial; ELAN cannot delay a video, so it plays that much early");
+    if (v.offset_ms > 0) {
+      const std::string late = std::to_string(v.offset_ms);
+      result.warnings.push_back(
+          absolute.toStdString() + " starts " + late + " ms after the trial, which ELAN cannot express (its TIME_ORIGIN, " +
+          "the media time at annotation time 0, would be negative): in ELAN this video plays " + late +
+          " ms early against the annotations. To code against it in ELAN, shift all annotations by -" + late +
+          " ms there (annotations before the video starts cannot be shown against it), and import the file back " +
+          "with a shift of " + late + " ms (eiha import --shift-ms " + late + ") so its times return to the trial clock");
+    }
     xml.writeEndElement();
   }
   auto property = [&](const QString& name, const QString& value) {

@@ -28,7 +28,10 @@ namespace eiha::sessions {
 ///  - a MEDIA_DESCRIPTOR per recorded or linked video (absolute MEDIA_URL and
 ///    RELATIVE_MEDIA_URL from the .eaf's folder; with ExportOptions::withMedia the
 ///    videos are copied beside the .eaf first), TIME_ORIGIN = the media time at
-///    trial start when the video started before the trial.
+///    trial start (-offset_ms) when the video started before the trial; a video
+///    starting after the trial cannot be expressed (its TIME_ORIGIN would be
+///    negative): a warning says how to code against it (shift in ELAN, then
+///    import with the opposite shift).
 /// Import reads every tier that is not "eiha-log" into annotations (coder from
 /// ANNOTATOR, source 'imported', or 'proposed' for "eiha-proposed"), after
 /// validating the whole file: a malformed file imports nothing and the error

@@ -78,9 +78,12 @@ struct TrialVideo {
   std::string absolutePath;
   std::string kind;       ///< robot_camera, scene_camera, or "external"
   int64_t offset_ms = 0;  ///< trial time (ms) of the video's time 0
-  std::optional<double> fps;
-  int64_t duration_ms = 0;          ///< from its frame times (0 when unknown)
+  std::optional<double> fps;        ///< recorded: the nominal rate; external: the container's (nullopt when unknown)
+  int64_t duration_ms = 0;          ///< recorded: from its frame times; external: frames / fps (0 when unknown)
   std::vector<int64_t> frameTimes;  ///< trial time of each frame (recorded videos only)
+  /// Length and rate are the video's own: recorded, from its frame list; external,
+  /// OpenCV read the file's frame count and rate. False for a missing or unreadable file.
+  bool measured = false;
 };
 
 }  // namespace eiha::sessions

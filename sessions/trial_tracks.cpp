@@ -4,6 +4,8 @@
 #include <QFile>
 #include <QFileInfo>
 #include <algorithm>
+#include <cmath>
+#include <opencv2/videoio.hpp>
 #include <optional>
 #include <stdexcept>
 
@@ -12,6 +14,35 @@
 #include "sessions/sql_util.h"
 
 namespace eiha::sessions {
+namespace {
+
+/// Reads an external video's frame rate and length from its container (OpenCV);
+/// leaves `video` unmeasured when the file cannot be opened or gives neither.
+void probeExternalVideo(TrialVideo& video) {
+  cv::VideoCapture capture(video.absolutePath);
+  if (!capture.isOpened()) return;
+  const double fps = capture.get(cv::CAP_PROP_FPS);
+  const double frames = capture.get(cv::CAP_PROP_FRAME_COUNT);
+  if (!(fps > 0) || !(frames > 0)) return;
+  video.fps = fps;
+  video.duration_ms = std::llround(frames * 1000.0 / fps);
+  video.measured = true;
+}
+
+/// Whether two files hold the same bytes. Throws std::runtime_error naming a file it cannot read.
+bool sameContent(const QString& a, const QString& b) {
+  QFile fileA(a), fileB(b);
+  if (fileA.size() != fileB.size()) return false;
+  for (QFile* f : {&fileA, &fileB})
+    if (!f->open(QIODevice::ReadOnly))
+      throw std::runtime_error("cannot read " + f->fileName().toStdString() + ": " + f->errorString().toStdString());
+  constexpr qint64 kBlock = 1 << 20;
+  while (!fileA.atEnd())
+    if (fileA.read(kBlock) != fileB.read(kBlock)) return false;
+  return true;
+}
+
+}  // namespace
 
 std::vector<TrackInterval> actionRuns(const std::vector<FrameRow>& frames, int64_t step_ms) {
   std::vector<TrackInterval> runs;
@@ -59,6 +90,7 @@ std::vector<TrialVideo> trialVideos(Database& db, int64_t trialId) {
     if (!v.frameTimes.empty()) {
       v.offset_ms = v.frameTimes.front();
       v.duration_ms = v.frameTimes.back() - v.frameTimes.front();
+      v.measured = true;
     }
     videos.push_back(std::move(v));
   }
@@ -68,6 +100,7 @@ std::vector<TrialVideo> trialVideos(Database& db, int64_t trialId) {
     v.absolutePath = coding.absoluteVideoPath(link);
     v.kind = "external";
     v.offset_ms = link.offset_ms;
+    probeExternalVideo(v);
     videos.push_back(std::move(v));
   }
   return videos;
@@ -92,11 +125,21 @@ std::string placeMedia(const TrialVideo& video, const std::string& exportPath, c
   for (int n = 2; taken(target); ++n)
     target = folder.absoluteFilePath(source.completeBaseName() + QString("-%1.").arg(n) + source.suffix());
   const QFileInfo existing(target);
-  const bool same = existing.canonicalFilePath() == source.canonicalFilePath();
-  if (!same && !(existing.exists() && existing.size() == source.size())) {
-    if (existing.exists()) QFile::remove(target);
-    if (!QFile::copy(source.absoluteFilePath(), target))
+  if (existing.exists()) {
+    // A file of that name is there: the same video (an earlier export's copy) is kept; another is never overwritten.
+    if (existing.canonicalFilePath() != source.canonicalFilePath() && !sameContent(target, source.absoluteFilePath()))
+      throw std::runtime_error("cannot copy the video " + video.absolutePath + " beside the export: " +
+                               target.toStdString() +
+                               " is a different file of the same name (nothing was overwritten); move or rename it, "
+                               "or export into another folder");
+  } else {
+    // Copied under a temporary name first, so an interrupted copy never looks like the video.
+    const QString partial = target + ".part";
+    QFile::remove(partial);
+    if (!QFile::copy(source.absoluteFilePath(), partial) || !QFile::rename(partial, target)) {
+      QFile::remove(partial);
       throw std::runtime_error("cannot copy the video " + video.absolutePath + " to " + target.toStdString());
+    }
   }
   result.mediaFiles.push_back(target.toStdString());
   return target.toStdString();

@@ -33,15 +33,17 @@ std::vector<TrackInterval> faceHiddenIntervals(const std::vector<EventRow>& even
 int64_t recordEnd_ms(const std::vector<FrameRow>& frames, const std::vector<EventRow>& events, int64_t step_ms = 100);
 
 /// The videos of a trial an export references: its recorded cameras (in media id
-/// order, offset = the first frame's trial time) and its linked external videos.
+/// order, offset = the first frame's trial time, length from the frame list) and
+/// its linked external videos (frame rate and length read from the file with OpenCV).
 std::vector<TrialVideo> trialVideos(Database& db, int64_t trialId);
 
 /// Where an export references a video: its own path, or (withMedia) a copy of it
-/// in the folder of the exported file `exportPath`, copied now (an existing file
-/// of the same name and size is kept; a name another video of this export already
+/// in the folder of the exported file `exportPath`, copied now (a file of that name
+/// with the same content is kept; a name another video of this export already
 /// took gets a "-2", "-3", ... suffix). Returns the absolute path to reference and
 /// appends it to result.mediaFiles; adds a warning when the video is missing.
-/// Throws std::runtime_error when a copy fails.
+/// Throws std::runtime_error when a copy fails, or, naming both files, when a
+/// different file of that name is in the way (nothing is overwritten).
 std::string placeMedia(const TrialVideo& video, const std::string& exportPath, const ExportOptions& options,
                        ExportResult& result);
 

@@ -7,14 +7,21 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
+#include <algorithm>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <tuple>
 
 #include "app/workbench/code_interchange.h"
 #include "app/workbench/code_page.h"
@@ -495,6 +502,61 @@ TEST_F(CodeMode, ExportToElanAndImportBackAsAnotherCoder) {
   const auto again = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, eaf, "alice");
   EXPECT_FALSE(again.ok);
   EXPECT_TRUE(again.duplicate) << again.message.toStdString();
+}
+
+TEST_F(CodeMode, ExportToBorisAndImportBackAsAnotherCoder) {
+  page_->setCoder("alice");
+  codeState(Qt::Key_R, 10, 20);
+  codeState(Qt::Key_H, 22, 30);
+  page_->setPlayhead(frameTimes_[41]);
+  key(Qt::Key_N);  // a note (point event) with a comment
+  const std::vector<CodedEvent> coded = storedEvents();
+  ASSERT_EQ(coded.size(), 3u);
+  page_->selectEvent(coded[2].id);
+  page_->commentSelected("laughs");
+  const QString boris = directory_.filePath("exports/trial.boris");
+  ASSERT_TRUE(QDir(directory_.path()).mkpath("exports"));
+  const auto exported =
+      eiha::app::exportTrialFile(page_, databasePath_, trialId_, eiha::app::TrialExportFormat::Boris, boris, false);
+  ASSERT_TRUE(exported.ok) << exported.message.toStdString();
+  // The project names the recorded robot camera relative to its own folder, where BORIS looks.
+  QFile file(boris);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QJsonObject observation = QJsonDocument::fromJson(file.readAll())
+                                      .object()["observations"]
+                                      .toObject()[QString("trial-%1").arg(trialId_)]
+                                      .toObject();
+  const QString media = observation["file"].toObject()["1"].toArray()[0].toString();
+  EXPECT_TRUE(QFileInfo(media).isRelative()) << media.toStdString();
+  const QString video = eiha::app::testing::recordedVideoPath(databasePath_, trialId_, "robot_camera");
+  EXPECT_EQ(QFileInfo(QDir(directory_.filePath("exports")).filePath(media)).canonicalFilePath(),
+            QFileInfo(video).canonicalFilePath());
+
+  // Imported as bob: every one of alice's events, at the same frame times, with its comment.
+  const auto imported = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, boris, "bob");
+  ASSERT_TRUE(imported.ok) << imported.message.toStdString();
+  std::vector<CodedEvent> bob;
+  for (const auto& e : storedEvents())
+    if (e.coder == "bob") bob.push_back(e);
+  ASSERT_EQ(bob.size(), 3u);
+  std::sort(bob.begin(), bob.end(), [](const CodedEvent& a, const CodedEvent& b) { return a.start_ms < b.start_ms; });
+  const std::vector<std::tuple<std::string, int64_t, int64_t, std::string>> expected = {
+      {std::string(labels::kRobotPeekaboo), frameTimes_[10], frameTimes_[20], ""},
+      {std::string(labels::kHumanPeekaboo), frameTimes_[22], frameTimes_[30], ""},
+      {std::string(labels::kNote), frameTimes_[41], frameTimes_[41], "laughs"}};
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(bob[i].label, std::get<0>(expected[i]));
+    EXPECT_EQ(bob[i].start_ms, std::get<1>(expected[i]));
+    EXPECT_EQ(bob[i].end_ms, std::get<2>(expected[i]));
+    EXPECT_EQ(bob[i].comment, std::get<3>(expected[i]));
+    EXPECT_EQ(bob[i].source, eiha::sessions::CodedEventSource::Imported);
+  }
+  // alice's own events are untouched.
+  std::vector<CodedEvent> alice;
+  for (const auto& e : storedEvents())
+    if (e.coder == "alice") alice.push_back(e);
+  ASSERT_EQ(alice.size(), 3u);
+  EXPECT_EQ(alice[2].comment, "laughs");
 }
 
 TEST_F(CodeMode, ImportErrorsNameTheFileAndLine) {

@@ -293,8 +293,9 @@ TEST_P(ExportTest, BorisProjectHasTheVideoAndCodedEvents) {
   EXPECT_EQ(observation["type"].toString(), "MEDIA");
   const QJsonArray files = observation["file"].toObject()["1"].toArray();
   ASSERT_EQ(files.size(), 1);
-  EXPECT_TRUE(files[0].toString().endsWith(
-      QString("/%1/trial-%2-robot_camera.avi").arg(QString::fromStdString(mediaFolder_)).arg(trial_)));
+  // Relative to the project's folder (the temporary folder), where BORIS resolves it.
+  EXPECT_EQ(files[0].toString(),
+            QString("%1/trial-%2-robot_camera.avi").arg(QString::fromStdString(mediaFolder_)).arg(trial_));
   const QJsonArray events = observation["events"].toArray();
   ASSERT_EQ(events.size(), 26);
   double previous = -1;
@@ -599,10 +600,21 @@ TEST_P(CodedTrackTest, BorisExportNamesTheVideoAndCarriesTheCodedEvents) {
   QJsonObject project = readJson(out);
   QJsonObject observation = project["observations"].toObject()[QString("trial-%1").arg(trial_)].toObject();
   EXPECT_EQ(observation["type"].toString(), "MEDIA");
-  EXPECT_EQ(observation["file"].toObject()["1"].toArray()[0].toString().toStdString(), video());
-  EXPECT_DOUBLE_EQ(
-      observation["media_info"].toObject()["length"].toObject()[QString::fromStdString(video())].toDouble(),
-      0.76);  // 20 frames every 40 ms
+  // The video by its path from the project's folder (path("")), as BORIS resolves it.
+  const QString relative = QString::fromStdString(mediaFolder_ + "/trial-" + std::to_string(trial_) + "-robot_camera.avi");
+  EXPECT_EQ(observation["file"].toObject()["1"].toArray()[0].toString(), relative);
+  EXPECT_DOUBLE_EQ(observation["media_info"].toObject()["length"].toObject()[relative].toDouble(),
+                   0.76);  // 20 frames every 40 ms
+  // From another folder: up and down again.
+  QDir(QString::fromStdString(path(""))).mkpath("exports/boris");
+  BorisExport(db_).exportTrial(trial_, path("exports/boris/coded.boris"));
+  EXPECT_EQ(readJson(path("exports/boris/coded.boris"))["observations"]
+                .toObject()[QString("trial-%1").arg(trial_)]
+                .toObject()["file"]
+                .toObject()["1"]
+                .toArray()[0]
+                .toString(),
+            "../../" + relative);
   // The scheme's keys and colours; the note a point event.
   bool sawScheme = false;
   for (const auto& b : project["behaviors_conf"].toObject()) {
@@ -684,6 +696,102 @@ TEST_P(CodedTrackTest, ABorisProjectCodedElsewhereImportsAsACodersTrack) {
   expectError(R"({"observations": {"a": {}, "b": {}}})",
               ": the project has 2 observations; name the one to import (a, b)");
   EXPECT_EQ(annotationCount(other_), 0);
+}
+
+TEST_P(CodedTrackTest, BorisExportGivesALinkedVideoItsOwnLengthAndFrameRate) {
+  // Megamind.avi: its AVI header (read by hand) gives 270 frames at 2997/125 = 23.976 frames/s,
+  // so 270 * 125 / 2997 = 11.261 s. Linked to a trial without recorded video, 1.5 s after its start.
+  CodingDao dao(db_);
+  dao.insertVideoLink({0, third_, linkPath("room/megamind.avi"), 1500, "room camera"});
+  QDir(QString::fromStdString(path(""))).mkpath("room");
+  ASSERT_TRUE(QFile::copy(EIHA_TEST_DATA_DIR "/video/Megamind.avi", QString::fromStdString(path("room/megamind.avi"))));
+  CodedEvent event;
+  event.trialId = third_;
+  event.coder = "cleo";
+  event.label = "note";
+  event.start_ms = event.end_ms = 3500;  // 2.0 s into the video: frame floor(2.0 * 23.976) = 47
+  dao.insertEvent(event);
+  const ExportResult result = BorisExport(db_).exportTrial(third_, path("room.boris"));
+  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+  const QJsonObject observation =
+      readJson(path("room.boris"))["observations"].toObject()[QString("trial-%1").arg(third_)].toObject();
+  EXPECT_EQ(observation["file"].toObject()["1"].toArray()[0].toString(), "room/megamind.avi");
+  const QJsonObject info = observation["media_info"].toObject();
+  EXPECT_NEAR(info["length"].toObject()["room/megamind.avi"].toDouble(), 11.261, 0.001);
+  EXPECT_NEAR(info["fps"].toObject()["room/megamind.avi"].toDouble(), 23.976, 0.001);
+  EXPECT_DOUBLE_EQ(observation["time offset"].toDouble(), 1.5);
+  bool sawNote = false;
+  for (const auto& value : observation["events"].toArray()) {
+    const QJsonArray e = value.toArray();
+    if (e[1].toString() != "cleo") continue;
+    sawNote = true;
+    EXPECT_DOUBLE_EQ(e[0].toDouble(), 3.5);
+    EXPECT_EQ(e[5].toInt(), 47);
+  }
+  EXPECT_TRUE(sawNote);
+
+  // A file OpenCV cannot read keeps placeholders, and the export says so.
+  writeFileBytes(path("room/fake.mp4"), "not really a video");
+  dao.insertVideoLink({0, third_, linkPath("room/fake.mp4"), 0, "fake"});
+  const ExportResult withFake = BorisExport(db_).exportTrial(third_, path("room.boris"));
+  ASSERT_EQ(withFake.warnings.size(), 1u);
+  EXPECT_NE(withFake.warnings[0].find("cannot read the frame count and rate of " + path("room/fake.mp4")),
+            std::string::npos)
+      << withFake.warnings[0];
+}
+
+TEST_P(CodedTrackTest, WithMediaNeverOverwritesADifferentFileOfTheSameName) {
+  CodingDao(db_).insertVideoLink({0, trial_, linkPath("room/cam.mp4"), 0, "room camera"});
+  QDir(QString::fromStdString(path(""))).mkpath("room");
+  writeFileBytes(path("room/cam.mp4"), "room camera, take 1");
+  QDir(QString::fromStdString(path(""))).mkpath("pack");
+  ExportOptions withMedia;
+  withMedia.withMedia = true;
+  // Another file of the same name and the same size (19 bytes) is in the way.
+  writeFileBytes(path("pack/cam.mp4"), "room camera, take 2");
+  for (const bool boris : {true, false}) {
+    const std::string out = path(boris ? "pack/trial.boris" : "pack/trial.eaf");
+    const std::string error = errorOf([&] {
+      if (boris)
+        BorisExport(db_).exportTrial(trial_, out, withMedia);
+      else
+        EafFile(db_).exportTrial(trial_, out, withMedia);
+    });
+    EXPECT_EQ(error, "cannot copy the video " + path("room/cam.mp4") + " beside the export: " + path("pack/cam.mp4") +
+                         " is a different file of the same name (nothing was overwritten); move or rename it, or "
+                         "export into another folder");
+    EXPECT_EQ(readFileBytes(path("pack/cam.mp4")), "room camera, take 2");
+    EXPECT_FALSE(QFile::exists(QString::fromStdString(out)));
+  }
+  // The same content (an earlier export's copy) is kept and referenced.
+  writeFileBytes(path("pack/cam.mp4"), "room camera, take 1");
+  const ExportResult result = BorisExport(db_).exportTrial(trial_, path("pack/trial.boris"), withMedia);
+  EXPECT_EQ(result.mediaFiles.back(), path("pack/cam.mp4"));
+  EXPECT_EQ(readFileBytes(path("pack/cam.mp4")), "room camera, take 1");
+  EXPECT_FALSE(QFile::exists(QString::fromStdString(path("pack/cam.mp4.part"))));
+}
+
+TEST_P(CodedTrackTest, EafTimeOriginIsTheMediaTimeAtTrialStart) {
+  // trial_ms = video_ms + offset_ms. A room camera started 1234 ms before the trial
+  // (offset -1234): trial time 0 is 1234 ms into it, TIME_ORIGIN="1234". One that
+  // started 800 ms after the trial (offset +800) would need TIME_ORIGIN -800: none
+  // is written, and the warning says how to code against it.
+  QDir(QString::fromStdString(path(""))).mkpath("room");
+  writeFileBytes(path("room/early.mp4"), "early");
+  writeFileBytes(path("room/late.mp4"), "late");
+  CodingDao(db_).insertVideoLink({0, trial_, linkPath("room/early.mp4"), -1234, "early"});
+  CodingDao(db_).insertVideoLink({0, trial_, linkPath("room/late.mp4"), 800, "late"});
+  const ExportResult result = EafFile(db_).exportTrial(trial_, path("origin.eaf"));
+  const std::string xml = readFileBytes(path("origin.eaf"));
+  EXPECT_NE(xml.find("RELATIVE_MEDIA_URL=\"./room/early.mp4\" TIME_ORIGIN=\"1234\""), std::string::npos) << xml;
+  const size_t late = xml.find("RELATIVE_MEDIA_URL=\"./room/late.mp4\"");
+  ASSERT_NE(late, std::string::npos);
+  EXPECT_EQ(xml.substr(late, xml.find('>', late) - late).find("TIME_ORIGIN"), std::string::npos);
+  ASSERT_EQ(result.warnings.size(), 1u);
+  const std::string& warning = result.warnings[0];
+  EXPECT_NE(warning.find(path("room/late.mp4") + " starts 800 ms after the trial"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("shift all annotations by -800 ms"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("eiha import --shift-ms 800"), std::string::npos) << warning;
 }
 
 EIHA_ON_EVERY_BACKEND(ExportTest);
