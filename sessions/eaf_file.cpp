@@ -49,9 +49,12 @@ ExportResult EafFile::exportTrial(int64_t trialId, const std::string& path, cons
   const std::vector<TrialVideo> videos = trialVideos(db_, trialId);
   const std::vector<AnnotationRow> annotations = AnnotationDao(db_.connection()).annotations(trialId);
   ExportResult result;
-  int64_t pointDuration_ms = 100;  // one 10 Hz step, or one video frame
+  int64_t pointDuration_ms = 100;  // one 10 Hz step, or one frame of the first video with a known rate
   for (const TrialVideo& v : videos)
-    if (v.fps && *v.fps > 0) pointDuration_ms = std::max<int64_t>(1, int64_t(1000.0 / *v.fps));
+    if (v.fps && *v.fps > 0) {
+      pointDuration_ms = std::max<int64_t>(1, int64_t(1000.0 / *v.fps));
+      break;
+    }
   const int64_t trialEnd_ms = recordEnd_ms(frames, events);
 
   std::vector<EafTier> tiers;
