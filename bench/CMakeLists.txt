@@ -19,6 +19,4 @@ foreach(source IN LISTS bench_sources)
   target_compile_definitions(${name} PRIVATE EIHA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 # The seek benchmark records its 10-minute trial as the Code mode tests do.
-find_package(GTest REQUIRED)
 target_sources(bench_gui_seek PRIVATE ${PROJECT_SOURCE_DIR}/tests/app/support_code_trial.cpp)
-target_link_libraries(bench_gui_seek PRIVATE GTest::gtest)

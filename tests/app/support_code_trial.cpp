@@ -1,7 +1,5 @@
 #include "tests/app/support_code_trial.h"
 
-#include <gtest/gtest.h>
-
 #include <QDir>
 #include <QFileInfo>
 #include <stdexcept>
