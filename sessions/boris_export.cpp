@@ -129,9 +129,9 @@ ExportResult BorisExport::exportTrial(int64_t trialId, const std::string& path, 
     const QString player = QString::number(i + 1);
     files[player] = QJsonArray{named};
     if (!v.measured && QFileInfo::exists(qs(placed)))
-      result.warnings.push_back("cannot read the frame count and rate of " + placed + " (not a video OpenCV opens); " +
-                                "the project gives it length 0 and " + std::to_string(kUnknownFps) +
-                                " frames/s: correct them in BORIS's observation window");
+      result.warnings.push_back("cannot read the frame count and rate of " + placed +
+                                " (OpenCV does not open it as a video); the project gives it length 0 and " +
+                                std::to_string(kUnknownFps) + " frames/s, which BORIS will use for it");
     length[named] = v.duration_ms / 1000.0;
     fps[named] = v.fps.value_or(kUnknownFps);
     hasVideo[named] = true;
