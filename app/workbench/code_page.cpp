@@ -302,6 +302,8 @@ std::vector<CodeKeyBinding> CodePage::keyBindings() const {
     if (!c.key.empty())
       bindings.push_back({q(c.key), c.kind == sessions::CodeKind::State
                                         ? tr("Start / stop \"%1\" at the playhead").arg(q(c.name))
+                                    : c.name == core::coding_labels::kNote
+                                        ? tr("Code \"%1\" at the playhead (asks for its text)").arg(q(c.name))
                                         : tr("Code \"%1\" at the playhead").arg(q(c.name))});
   return bindings;
 }
@@ -313,7 +315,10 @@ void CodePage::rebuildCodeActions() {
   for (const sessions::Code& c : scheme_) {
     legend << QStringLiteral("<span style='background:%1'>&nbsp;&nbsp;&nbsp;</span> <b>%2</b> %3%4")
                   .arg(q(c.colour), c.key.empty() ? QStringLiteral("-") : q(c.key).toHtmlEscaped(),
-                       q(c.name).toHtmlEscaped(), c.kind == sessions::CodeKind::Point ? tr(" (point)") : QString());
+                       q(c.name).toHtmlEscaped(),
+                       c.kind == sessions::CodeKind::State    ? QString()
+                       : c.name == core::coding_labels::kNote ? tr(" (point, with its text)")
+                                                              : tr(" (point)"));
     if (c.key.empty()) continue;
     auto* action = new QAction(q(c.name), this);
     action->setShortcut(QKeySequence(q(c.key)));
@@ -377,20 +382,11 @@ bool CodePage::openTrial(const QString& databasePath, qint64 trialId) {
   };
   showVideo(robotView_, trial_->video("robot_camera"), tr("robot camera"));
   showVideo(sceneView_, trial_->video("scene_camera"), tr("scene camera"));
-  externalView_->clearVideo();
   externalLink_.reset();
-  if (!trial_->links.empty()) {
-    const sessions::VideoLink& link = trial_->links.front();
-    try {
-      const QString path = q(session_->store().absoluteVideoPath(link));
-      auto source = std::make_shared<CodeVideoSource>(path.toStdString());
-      externalLink_ = link;
-      externalView_->setVideo(source, externalFrameTimes(*source),
-                              link.label.empty() ? QFileInfo(path).fileName() : q(link.label), link.offset_ms);
-    } catch (const std::exception& error) {
-      externalView_->setPlaceholderText(QString::fromUtf8(error.what()));
-    }
-  }
+  if (!trial_->links.empty())
+    externalLink_ = trial_->links.front();  // kept when its file is missing: it can be relinked
+  showExternal();
+  emit externalLinkChanged();
   updateVideoVisibility();
   timeline_->setDuration(std::max<int64_t>(trial_->duration_ms, 1000));
   timeline_->setVisibleRange(0, std::min<int64_t>(std::max<int64_t>(trial_->duration_ms, 1000), 60'000));
@@ -588,7 +584,10 @@ void CodePage::pressCode(const QString& name) {
   event.source = sessions::CodedEventSource::Manual;
   if (c->kind == sessions::CodeKind::Point) {
     event.start_ms = event.end_ms = t;
-    pushChange(tr("Code %1").arg(name), 0, std::nullopt, event);
+    if (c->name == core::coding_labels::kNote)
+      promptNote(event);
+    else
+      pushChange(tr("Code %1").arg(name), 0, std::nullopt, event);
     return;
   }
   if (openCode_ && *openCode_ == name) {
@@ -603,6 +602,25 @@ void CodePage::pressCode(const QString& name) {
   openCode_ = name;
   openStart_ms_ = t;
   timeline_->setOpenEvent(coderTrackKey(), t, name, QColor(q(c->colour)));
+}
+
+void CodePage::promptNote(sessions::CodedEvent event) {
+  setPlaying(false);
+  auto* prompt = new QInputDialog(this);
+  prompt->setObjectName(QStringLiteral("notePrompt"));
+  prompt->setAttribute(Qt::WA_DeleteOnClose);
+  prompt->setWindowTitle(tr("Note"));
+  prompt->setLabelText(
+      tr("Note at %1 (Enter stores it, Esc codes nothing):").arg(widgets::formatTime_ms(event.start_ms)));
+  prompt->setInputMode(QInputDialog::TextInput);
+  prompt->resize(440, prompt->sizeHint().height());
+  connect(prompt, &QInputDialog::textValueSelected, this, [this, event](const QString& text) mutable {
+    // The trial or the coder may not have changed behind the window-modal prompt; checked all the same.
+    if (!trial_ || trial_->trial.id != event.trialId || coder().toStdString() != event.coder) return;
+    event.comment = text.trimmed().toStdString();
+    pushChange(tr("Code %1").arg(q(event.label)), 0, std::nullopt, event);
+  });
+  prompt->open();
 }
 
 void CodePage::cancelOpenEvent() {
@@ -898,11 +916,15 @@ void CodePage::setScheme(std::vector<sessions::Code> codes) {
   refreshTracks();
 }
 
+std::vector<CodeKeyBinding> CodePage::reservedKeys() const {
+  std::vector<CodeKeyBinding> reserved = fixedBindings_;
+  reserved.insert(reserved.end(), windowKeys_.begin(), windowKeys_.end());
+  return reserved;
+}
+
 void CodePage::editScheme() {
   if (!trial_) return;
-  QStringList reserved;
-  for (const auto& b : fixedBindings_) reserved << b.keys.split(QStringLiteral(", "));
-  CodeSchemeDialog dialog(scheme_, reserved, this);
+  CodeSchemeDialog dialog(scheme_, reservedKeys(), this);
   if (dialog.exec() == QDialog::Accepted) {
     setScheme(dialog.codes());
     if (!lastError_.isEmpty()) QMessageBox::warning(this, tr("Coding scheme"), lastError_);
@@ -919,30 +941,70 @@ std::vector<int64_t> CodePage::externalFrameTimes(CodeVideoSource& source) {
   return times;
 }
 
-bool CodePage::linkVideo(const QString& path, const QString& label) {
-  if (!session_ || !trial_) return false;
+void CodePage::showExternal() {
+  externalView_->clearVideo();
+  if (!externalLink_ || !session_) return;
+  const QString path = q(session_->store().absoluteVideoPath(*externalLink_));
   try {
     auto source = std::make_shared<CodeVideoSource>(path.toStdString());
+    externalView_->setVideo(source, externalFrameTimes(*source),
+                            externalLink_->label.empty() ? QFileInfo(path).fileName() : q(externalLink_->label),
+                            externalLink_->offset_ms);
+  } catch (const std::exception& error) {
+    externalView_->setPlaceholderText(QString::fromUtf8(error.what()));
+  }
+}
+
+bool CodePage::linkVideo(const QString& path, int64_t offset_ms, const QString& label) {
+  if (!session_ || !trial_) {
+    lastError_ = tr("Open a trial in Code mode to link a video to it.");
+    return false;
+  }
+  try {
+    // Opened first: a file OpenCV cannot read is refused before anything is stored.
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (!QFileInfo(absolute).isFile()) throw std::runtime_error(tr("no such file %1").arg(absolute).toStdString());
+    CodeVideoSource check(absolute.toStdString());
+    if (check.reportedFrameCount() < 1)
+      throw std::runtime_error(tr("no video frames in %1").arg(absolute).toStdString());
     sessions::VideoLink link;
     link.trialId = trial_->trial.id;
-    link.path = path.toStdString();
-    link.label = label.toStdString();
+    link.path = absolute.toStdString();
+    link.label = label.trimmed().toStdString();
+    link.offset_ms = offset_ms;
     if (externalLink_) {
       link.id = externalLink_->id;
-      link.offset_ms = externalLink_->offset_ms;
       session_->store().updateVideoLink(link);
     } else {
       link.id = session_->store().insertVideoLink(link);
     }
     externalLink_ = link;
-    externalView_->setVideo(source, externalFrameTimes(*source), label.isEmpty() ? QFileInfo(path).fileName() : label,
-                            link.offset_ms);
+    lastError_.clear();
+  } catch (const std::exception& error) {
+    lastError_ =
+        tr("Cannot link %1 to trial %2: %3").arg(path).arg(trial_->trial.id).arg(QString::fromUtf8(error.what()));
+    return false;
+  }
+  showExternal();
+  updateVideoVisibility();
+  setPlayhead(playhead_ms_);
+  emit externalLinkChanged();
+  return true;
+}
+
+bool CodePage::unlinkVideo() {
+  if (!externalLink_ || !session_) return false;
+  try {
+    session_->store().removeVideoLink(externalLink_->id);
   } catch (const std::exception& error) {
     lastError_ = QString::fromUtf8(error.what());
     return false;
   }
+  externalLink_.reset();
+  showExternal();
   updateVideoVisibility();
   setPlayhead(playhead_ms_);
+  emit externalLinkChanged();
   return true;
 }
 
@@ -958,6 +1020,7 @@ void CodePage::nudgeExternal(int frames) {
   externalView_->setOffset(externalLink_->offset_ms);
   updateVideoVisibility();
   setPlayhead(playhead_ms_);
+  emit externalLinkChanged();
 }
 
 }  // namespace eiha::app

@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include "app/workbench/code_trial.h"
+#include "app/workbench/key_binding.h"
 #include "sessions/coding_dao.h"
 
 class QAction;
@@ -31,12 +32,6 @@ namespace eiha::app {
 class CodeSession;
 class CodeVideoSource;
 class SessionBrowser;
-
-/// One keyboard binding of the Code mode, for the shortcuts dialog and the docs.
-struct CodeKeyBinding {
-  QString keys;
-  QString action;
-};
 
 /// The Code mode: a recorded trial's videos (robot and scene camera side by
 /// side or one at a time, and linked external videos) over a timeline of the
@@ -114,10 +109,21 @@ class CodePage : public QWidget {
   CodeSession* session() const { return session_.get(); }
   /// Every key of the mode, for the Help > Keyboard shortcuts dialog.
   std::vector<CodeKeyBinding> keyBindings() const;
+  /// Keys the window around the mode uses (Start, Pause, mode keys, menus...): the
+  /// coding scheme dialog refuses them as code keys, naming what they do.
+  void setWindowKeys(std::vector<CodeKeyBinding> keys) { windowKeys_ = std::move(keys); }
+  /// Keys a code may not take: the mode's own and the window's (setWindowKeys).
+  std::vector<CodeKeyBinding> reservedKeys() const;
   /// Shows the coding scheme dialog (modal).
   void editScheme();
-  /// Links an external video (offset 0) and shows it; false with lastError() on failure.
-  bool linkVideo(const QString& path, const QString& label = {});
+  /// Links an external video to the open trial (replacing its link, if any) at
+  /// `offset_ms` (trial time of the video's time 0) and shows it; false, with
+  /// lastError() naming the file, when it cannot be opened (nothing is stored then).
+  bool linkVideo(const QString& path, int64_t offset_ms = 0, const QString& label = {});
+  /// Removes the open trial's external video link (the file stays); false if there is none.
+  bool unlinkVideo();
+  /// The open trial's external video link (shown or not: its file may be missing).
+  const std::optional<sessions::VideoLink>& externalLink() const { return externalLink_; }
   /// Shifts the external video by one of its frames (the offset is stored with its link).
   void nudgeExternal(int frames);
 
@@ -125,6 +131,8 @@ class CodePage : public QWidget {
   void trialOpened(qint64 trialId);
   /// Coded events changed (after any command).
   void codingChanged();
+  /// The external video was linked, unlinked or shifted, or another trial was opened.
+  void externalLinkChanged();
 
  private:
   void buildActions();
@@ -137,6 +145,10 @@ class CodePage : public QWidget {
                   std::optional<sessions::CodedEvent> after);
   std::optional<size_t> proposalUnderPlayhead() const;
   bool proposalDone(size_t index) const;
+  /// Asks for a note's text (window-modal, not blocking); OK stores the note at `event`'s time, Cancel nothing.
+  void promptNote(sessions::CodedEvent event);
+  /// Shows the external link's video (or why it cannot be) in the external view.
+  void showExternal();
   const sessions::Code* code(const QString& name) const;
   QString coderTrackKey() const;
   int64_t snapToFrame(int64_t t_ms) const;
@@ -170,6 +182,7 @@ class CodePage : public QWidget {
   QElapsedTimer playClock_;
   std::vector<QAction*> codeActions_;
   std::vector<CodeKeyBinding> fixedBindings_;
+  std::vector<CodeKeyBinding> windowKeys_;
 
   int64_t playhead_ms_ = 0;
   double playStart_ms_ = 0;

@@ -19,9 +19,9 @@ enum Column { KeyColumn, NameColumn, KindColumn, ColourColumn, ColumnCount };
 constexpr int kIdRole = Qt::UserRole + 1;
 }  // namespace
 
-CodeSchemeDialog::CodeSchemeDialog(const std::vector<sessions::Code>& codes, const QStringList& reservedKeys,
+CodeSchemeDialog::CodeSchemeDialog(const std::vector<sessions::Code>& codes, std::vector<CodeKeyBinding> reservedKeys,
                                    QWidget* parent)
-    : QDialog(parent), reserved_(reservedKeys) {
+    : QDialog(parent), reserved_(std::move(reservedKeys)) {
   setWindowTitle(tr("Coding scheme"));
   table_ = new QTableWidget(0, ColumnCount, this);
   table_->setHorizontalHeaderLabels({tr("Key"), tr("Name"), tr("Kind"), tr("Colour")});
@@ -49,7 +49,9 @@ CodeSchemeDialog::CodeSchemeDialog(const std::vector<sessions::Code>& codes, con
     if (table_->currentRow() >= 0) table_->removeRow(table_->currentRow());
   });
   problem_ = new QLabel(this);
+  problem_->setObjectName(QStringLiteral("schemeProblem"));
   problem_->setStyleSheet(QStringLiteral("color: #b00020"));
+  problem_->setWordWrap(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &CodeSchemeDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &CodeSchemeDialog::reject);
@@ -116,8 +118,13 @@ QString CodeSchemeDialog::problem() const {
     if (key.isEmpty()) continue;
     if (keys.contains(key)) return tr("Row %1: the key %2 is used twice.").arg(row).arg(key);
     const QString native = QKeySequence(key).toString(QKeySequence::NativeText);
-    if (reserved_.contains(native) || reserved_.contains(key))
-      return tr("Row %1: the key %2 is already a Code mode key (Help > Keyboard shortcuts).").arg(row).arg(key);
+    for (const CodeKeyBinding& taken : reserved_) {
+      const QStringList takenKeys = taken.keys.split(QStringLiteral(", "));
+      if (takenKeys.contains(native) || takenKeys.contains(key))
+        return tr("Row %1: the key %2 is taken: it is \"%3\" (Help > Keyboard shortcuts). Choose another key.")
+            .arg(row)
+            .arg(native, taken.action);
+    }
     keys.insert(key);
   }
   return {};

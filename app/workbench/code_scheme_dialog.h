@@ -3,8 +3,8 @@
 #include <vector>
 
 #include <QDialog>
-#include <QStringList>
 
+#include "app/workbench/key_binding.h"
 #include "sessions/coding_dao.h"
 
 class QLabel;
@@ -15,12 +15,13 @@ namespace eiha::app {
 /// Edits a study's coding scheme (ethogram): one row per code with its key,
 /// name, kind (state: its key starts and stops it; point: an instant) and
 /// colour. OK is refused, with the reason shown, for an empty or repeated
-/// name, a repeated key or a key the Code mode already uses. GUI thread only.
+/// name, a repeated key or a key the Code mode or the window already uses
+/// (the message names what that key does). GUI thread only.
 class CodeSchemeDialog : public QDialog {
   Q_OBJECT
  public:
-  /// `reservedKeys`: key sequences (QKeySequence::NativeText) of the mode's own bindings.
-  CodeSchemeDialog(const std::vector<sessions::Code>& codes, const QStringList& reservedKeys,
+  /// `reservedKeys`: the mode's and the window's own bindings (keys as QKeySequence::NativeText).
+  CodeSchemeDialog(const std::vector<sessions::Code>& codes, std::vector<CodeKeyBinding> reservedKeys,
                    QWidget* parent = nullptr);
   /// The codes as edited, in row order (ids kept for existing codes, 0 for new ones).
   std::vector<sessions::Code> codes() const;
@@ -34,7 +35,7 @@ class CodeSchemeDialog : public QDialog {
   void addRow(const sessions::Code& code);
   QTableWidget* table_;
   QLabel* problem_;
-  QStringList reserved_;
+  std::vector<CodeKeyBinding> reserved_;
 };
 
 }  // namespace eiha::app

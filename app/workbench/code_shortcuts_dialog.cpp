@@ -7,9 +7,8 @@
 
 namespace eiha::app {
 
-KeyboardShortcutsDialog::KeyboardShortcutsDialog(const std::vector<CodeKeyBinding>& windowKeys,
-                                                 const std::vector<CodeKeyBinding>& codeKeys, QWidget* parent)
-    : QDialog(parent) {
+KeyboardShortcutsDialog::KeyboardShortcutsDialog(const std::vector<Group>& groups, QWidget* parent) : QDialog(parent) {
+  setObjectName(QStringLiteral("keyboardShortcuts"));
   setWindowTitle(tr("Keyboard shortcuts"));
   table_ = new QTableWidget(0, 3, this);
   table_->setObjectName(QStringLiteral("shortcuts"));
@@ -26,8 +25,7 @@ KeyboardShortcutsDialog::KeyboardShortcutsDialog(const std::vector<CodeKeyBindin
       table_->setItem(row, 2, new QTableWidgetItem(key.action));
     }
   };
-  add(tr("Window"), windowKeys);
-  add(tr("Code mode"), codeKeys);
+  for (const Group& group : groups) add(group.where, group.keys);
   table_->resizeColumnsToContents();
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);

@@ -4,9 +4,9 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
-#include <QMessageBox>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -16,6 +16,7 @@
 #include "app/workbench/code_page.h"
 #include "app/workbench/code_shortcuts_dialog.h"
 #include "app/workbench/explore_page.h"
+#include "app/workbench/link_video_dialog.h"
 #include "app/workbench/live_trial_controller.h"
 #include "app/workbench/results_page.h"
 #include "app/workbench/run_page.h"
@@ -28,6 +29,9 @@
 namespace eiha::app {
 
 namespace {
+/// The trial's Pause / resume key outside Code mode.
+const QKeySequence kPauseKey(Qt::Key_Space);
+
 const char* modeKey(MainWindow::Mode mode) {
   switch (mode) {
     case MainWindow::Mode::Run:
@@ -67,6 +71,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // The Results mode shows the study the trials are recorded to, re-read each time it is opened.
   connect(modes_, &QTabWidget::currentChanged, this, [this](int index) {
     if (modes_->widget(index) == results_) results_->setDatabasePath(run_->setup()->databasePath());
+    updateModeKeys();
   });
   setCentralWidget(modes_);
 
@@ -88,6 +93,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addAction(action);
     speedMenu->addAction(action);
   }
+  addVideoLinkMenus(trialMenu);
   addInterchangeMenus(trialMenu);
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto* runMode =
@@ -107,6 +113,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
   helpMenu->addAction(tr("&Keyboard shortcuts"), QKeySequence(Qt::CTRL | Qt::Key_Slash), this,
                       &MainWindow::showKeyboardShortcuts);
+  // Code keys may not take the window's keys (nor the Run mode's Esc, which Code mode shares).
+  std::vector<CodeKeyBinding> reserved = windowKeyBindings();
+  for (const CodeKeyBinding& b : run_->keyBindings()) reserved.push_back(b);
+  for (QAction* menu : menuBar()->actions()) {
+    const QKeySequence mnemonic = QKeySequence::mnemonic(menu->text());
+    if (!mnemonic.isEmpty())
+      reserved.push_back(
+          {mnemonic.toString(QKeySequence::NativeText), tr("the %1 menu").arg(menu->text().remove(QLatin1Char('&')))});
+  }
+  code_->setWindowKeys(std::move(reserved));
 
   connect(controller_, &LiveTrialController::trialStarted, this, [this](qint64 id) {
     lastFailure_.clear();
@@ -147,6 +163,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   const QString savedMode = WorkbenchSettings::value(WorkbenchSettings::Mode).toString();
   for (Mode m : {Mode::Run, Mode::Explore, Mode::Code, Mode::Results})
     if (savedMode == QLatin1String(modeKey(m))) setMode(m);
+  updateModeKeys();
   explore_->browser()->refresh(run_->setup()->databasePath());
   statusBar()->showMessage(tr("Ready"));
 }
@@ -215,14 +232,85 @@ void MainWindow::addInterchangeMenus(QMenu* trialMenu) {
   });
 }
 
-void MainWindow::showKeyboardShortcuts() {
-  std::vector<CodeKeyBinding> windowKeys;
+void MainWindow::updateModeKeys() {
+  run_->controls()->pauseAction()->setShortcut(mode() == Mode::Code ? QKeySequence() : kPauseKey);
+}
+
+std::vector<CodeKeyBinding> MainWindow::windowKeyBindings() const {
+  std::vector<CodeKeyBinding> keys;
+  QAction* pause = run_->controls()->pauseAction();
   for (QMenu* menu : menuBar()->findChildren<QMenu*>())
-    for (QAction* action : menu->actions())
-      if (!action->shortcut().isEmpty())
-        windowKeys.push_back({action->shortcut().toString(QKeySequence::NativeText), action->text().remove(QLatin1Char('&'))});
-  KeyboardShortcutsDialog dialog(windowKeys, code_->keyBindings(), this);
-  dialog.exec();
+    for (QAction* action : menu->actions()) {
+      if (action == pause) {
+        keys.push_back({kPauseKey.toString(QKeySequence::NativeText),
+                        tr("Pause / resume the trial (outside Code mode, where Space plays / pauses the video)")});
+        continue;
+      }
+      QStringList names;
+      for (const QKeySequence& k : action->shortcuts()) names << k.toString(QKeySequence::NativeText);
+      if (!names.isEmpty()) keys.push_back({names.join(QStringLiteral(", ")), action->text().remove(QLatin1Char('&'))});
+    }
+  return keys;
+}
+
+std::vector<KeyboardShortcutsDialog::Group> MainWindow::keyBindings() const {
+  return {{tr("Window"), windowKeyBindings()},
+          {tr("Run mode"), run_->keyBindings()},
+          {tr("Code mode"), code_->keyBindings()}};
+}
+
+void MainWindow::showKeyboardShortcuts() {
+  // One dialog at a time, rebuilt for the current scheme's keys.
+  if (auto* old = findChild<KeyboardShortcutsDialog*>()) old->close();
+  auto* dialog = new KeyboardShortcutsDialog(keyBindings(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->show();
+}
+
+void MainWindow::addVideoLinkMenus(QMenu* trialMenu) {
+  trialMenu->addSeparator();
+  linkVideo_ = trialMenu->addAction(tr("&Link external video..."), this, [this] { showLinkVideo(); });
+  linkVideo_->setObjectName(QStringLiteral("linkVideoAction"));
+  linkVideo_->setStatusTip(tr("Link a video recorded elsewhere (a room camera) to the trial open in Code mode"));
+  unlinkVideo_ = trialMenu->addAction(tr("&Remove external video link"), this, [this] {
+    const auto link = code_->externalLink();
+    if (!link) return;
+    if (code_->unlinkVideo())
+      statusBar()->showMessage(tr("Trial %1 no longer links %2 (the file itself is untouched).")
+                                   .arg(code_->trialId())
+                                   .arg(QString::fromStdString(link->path)));
+    else
+      QMessageBox::warning(this, tr("Remove external video link"), code_->lastError());
+  });
+  unlinkVideo_->setObjectName(QStringLiteral("unlinkVideoAction"));
+  auto update = [this] {
+    linkVideo_->setEnabled(code_->trialId() != 0);
+    unlinkVideo_->setEnabled(code_->externalLink().has_value());
+  };
+  connect(code_, &CodePage::trialOpened, this, update);
+  connect(code_, &CodePage::externalLinkChanged, this, update);
+  update();
+}
+
+LinkVideoDialog* MainWindow::showLinkVideo() {
+  if (code_->trialId() == 0) {
+    statusBar()->showMessage(tr("Open a trial in Code mode to link an external video to it."));
+    return nullptr;
+  }
+  auto* dialog = new LinkVideoDialog(code_, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this] {
+    setMode(Mode::Code);
+    const auto& link = code_->externalLink();
+    if (!link) return;
+    statusBar()->showMessage(
+        tr("Trial %1: %2 linked at offset %3 ms; align it with Alt+Left / Alt+Right on an event seen in both videos.")
+            .arg(code_->trialId())
+            .arg(QString::fromStdString(link->path))
+            .arg(link->offset_ms));
+  });
+  dialog->open();
+  return dialog;
 }
 
 void MainWindow::saveSettings() const {

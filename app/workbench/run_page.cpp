@@ -28,10 +28,10 @@ RunPage::RunPage(QWidget* parent) : QMainWindow(parent) {
   setDockNestingEnabled(true);
   setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
   // Emergency stop of the real robot: Esc anywhere in the Run mode.
-  auto* emergencyStop = new QShortcut(QKeySequence(Qt::Key_Escape), this);
-  emergencyStop->setObjectName(QStringLiteral("emergencyStopShortcut"));
-  emergencyStop->setContext(Qt::WidgetWithChildrenShortcut);
-  connect(emergencyStop, &QShortcut::activated, this, &RunPage::emergencyStopRequested);
+  emergencyStop_ = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+  emergencyStop_->setObjectName(QStringLiteral("emergencyStopShortcut"));
+  emergencyStop_->setContext(Qt::WidgetWithChildrenShortcut);
+  connect(emergencyStop_, &QShortcut::activated, this, &RunPage::emergencyStopRequested);
 
   // Left: controls above the setup.
   auto* trialBox = new QWidget(this);
@@ -115,6 +115,11 @@ QDockWidget* RunPage::addDock(QWidget* content, const QString& title, const QStr
 }
 
 QList<QDockWidget*> RunPage::docks() const { return findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly); }
+
+std::vector<CodeKeyBinding> RunPage::keyBindings() const {
+  return {{emergencyStop_->key().toString(QKeySequence::NativeText),
+           tr("Emergency stop: stop every part of the real robot at once")}};
+}
 
 void RunPage::clearViews() {
   scores_->clear();

@@ -1,10 +1,14 @@
 #pragma once
 
+#include <vector>
+
 #include <QMainWindow>
 
+#include "app/workbench/key_binding.h"
 #include "app/workbench/live_batch.h"
 
 class QDockWidget;
+class QShortcut;
 
 namespace eiha::widgets {
 class ActionTimeline;
@@ -49,6 +53,8 @@ class RunPage : public QMainWindow {
   widgets::RobotPoseView* pose() const { return pose_; }
   widgets::ExperienceMapView* map() const { return map_; }
   QList<QDockWidget*> docks() const;
+  /// The Run mode's own keys (Esc, the emergency stop), for Help > Keyboard shortcuts.
+  std::vector<CodeKeyBinding> keyBindings() const;
 
  signals:
   /// The emergency stop key (Esc) was pressed in Run mode: stop every part of the real robot.
@@ -56,6 +62,7 @@ class RunPage : public QMainWindow {
 
  private:
   QDockWidget* addDock(QWidget* content, const QString& title, const QString& name, Qt::DockWidgetArea area);
+  QShortcut* emergencyStop_;
   TrialSetupPanel* setup_;
   TrialControls* controls_;
   widgets::RobotCameraView* camera_;

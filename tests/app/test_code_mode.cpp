@@ -2,25 +2,49 @@
 // frame steps with the keys show the frame OpenCV decodes from the file on its
 // own; turns coded with key presses land in the database at the frames' capture
 // times; an edge dragged with the mouse; undo and redo; the learning criterion
-// from the coder's events; proposed turns accepted and rejected with one key.
+// from the coder's events; proposed turns accepted and rejected with one key;
+// the player's keys; a note's text prompt; the scheme dialog editing a code;
+// the coder's name kept across restarts.
 
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QPointer>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSet>
+#include <QSettings>
+#include <QShortcut>
 #include <QSignalSpy>
+#include <QSpinBox>
+#include <QTableWidget>
 #include <QTest>
 #include <QUndoStack>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "app/runtime/trial_recording.h"
+#include "app/runtime/trial_runner.h"
 #include "app/workbench/code_interchange.h"
 #include "app/workbench/code_page.h"
+#include "app/workbench/code_scheme_dialog.h"
 #include "app/workbench/code_session.h"
+#include "app/workbench/code_shortcuts_dialog.h"
+#include "app/workbench/link_video_dialog.h"
+#include "app/workbench/live_trial_controller.h"
 #include "app/workbench/main_window.h"
+#include "app/workbench/run_page.h"
 #include "app/workbench/session_browser.h"
+#include "app/workbench/trial_controls.h"
+#include "app/workbench/trial_setup_panel.h"
 #include "core/analysis/coded_turns.h"
 #include "sessions/coding_dao.h"
 #include "sessions/database.h"
@@ -79,6 +103,42 @@ class CodeMode : public eiha::app::testing::WorkbenchTest {
   void key(Qt::Key k, Qt::KeyboardModifiers modifiers = Qt::NoModifier) { QTest::keyClick(page_, k, modifiers); }
   void frames(int n) {
     for (int i = 0; i < std::abs(n); ++i) key(n > 0 ? Qt::Key_Right : Qt::Key_Left);
+  }
+  /// Expects `e` to be a `label` event from frame `from` to frame `to` (capture times).
+  void expectEvent(const CodedEvent& e, std::string_view label, int from, int to) {
+    EXPECT_EQ(e.label, label);
+    EXPECT_EQ(e.start_ms, frameTimes_[size_t(from)]);
+    EXPECT_EQ(e.end_ms, frameTimes_[size_t(to)]);
+  }
+  /// The open note prompt, active with the keyboard focus in its text field (nullptr when none is shown).
+  QInputDialog* notePrompt() {
+    for (auto* dialog : page_->findChildren<QInputDialog*>(QStringLiteral("notePrompt")))
+      if (dialog->isVisible()) {
+        // (QWindow::isActive() holds for a dialog of the active window already: wait for the focus itself.)
+        dialog->activateWindow();
+        if (!QTest::qWaitFor([dialog] { return QGuiApplication::focusWindow() == dialog->windowHandle(); }))
+          ADD_FAILURE() << "the note prompt did not get the keyboard";
+        if (auto* edit = dialog->findChild<QLineEdit*>()) edit->setFocus();
+        return dialog;
+      }
+    return nullptr;
+  }
+  /// Types `text` into the open note prompt and presses Enter.
+  void answerNote(const QString& text) {
+    QInputDialog* prompt = notePrompt();
+    ASSERT_NE(prompt, nullptr);
+    auto* edit = prompt->findChild<QLineEdit*>();
+    ASSERT_NE(edit, nullptr);
+    QTest::keyClicks(edit, text);
+    QTest::keyClick(edit, Qt::Key_Return);
+    EXPECT_EQ(notePrompt(), nullptr);
+    keysToThePage();
+  }
+  /// The page's window gets the keyboard back (a window manager's part when a dialog closes).
+  void keysToThePage() {
+    page_->activateWindow();
+    EXPECT_TRUE(QTest::qWaitFor([this] { return QGuiApplication::focusWindow() == page_->windowHandle(); }));
+    page_->setFocus();
   }
   /// Codes a state event by its key from frame `from` to frame `to` (absolute indices).
   void codeState(Qt::Key code, int from, int to) {
@@ -139,6 +199,12 @@ class CodeModeOnPostgresql : public CodeMode {
   }
   eiha::testing::PostgresServer* server_ = nullptr;
 };
+
+/// Writes `bytes` to the file at `path`; false if it cannot.
+bool writeFile(const QString& path, const QByteArray& bytes) {
+  QFile file(path);
+  return file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size();
+}
 
 /// Every frame of the video, decoded in order, as RGB.
 std::vector<cv::Mat> decodeAll(const QString& path) {
@@ -210,7 +276,8 @@ TEST_F(CodeMode, KeyPressesCodeTurnsAtFrameTimes) {
   codeState(Qt::Key_H, 27, 37);  // human peek-a-boo turn
   codeState(Qt::Key_D, 50, 70);  // robot drumming turn
   page_->setPlayhead(frameTimes_[80]);
-  key(Qt::Key_N);  // a note: a point event
+  key(Qt::Key_N);  // a note: a point event, with its text
+  answerNote("looks at the drum");
   const std::vector<CodedEvent> events = storedEvents();
   ASSERT_EQ(events.size(), 4u);
   EXPECT_EQ(events[0].label, labels::kRobotPeekaboo);
@@ -224,6 +291,7 @@ TEST_F(CodeMode, KeyPressesCodeTurnsAtFrameTimes) {
   EXPECT_EQ(events[3].label, labels::kNote);
   EXPECT_EQ(events[3].start_ms, frameTimes_[80]);
   EXPECT_EQ(events[3].end_ms, frameTimes_[80]);
+  EXPECT_EQ(events[3].comment, "looks at the drum");
   for (const auto& e : events) {
     EXPECT_EQ(e.coder, "alice");
     EXPECT_EQ(e.source, eiha::sessions::CodedEventSource::Manual);
@@ -463,7 +531,7 @@ TEST_F(CodeModeScreenshot, WindowInCodeMode) {
   ASSERT_TRUE(window.grab().save(QString::fromLocal8Bit(file)));
 }
 
-TEST_F(CodeMode, ExportToElanAndImportBackAsAnotherCoder) {
+TEST_F(CodeMode, ExportToElanAndImportBackKeepsTheCoderAndAFileWithoutCodersImportsAsTheCurrentOne) {
   page_->setCoder("alice");
   codeState(Qt::Key_R, 10, 20);
   codeState(Qt::Key_H, 22, 30);
@@ -495,14 +563,206 @@ TEST_F(CodeMode, ExportToElanAndImportBackAsAnotherCoder) {
   const auto again = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, eaf, "alice");
   EXPECT_FALSE(again.ok);
   EXPECT_TRUE(again.duplicate) << again.message.toStdString();
+  // The file's tiers name their coder (ANNOTATOR="alice"): imported by bob, they stay alice's.
+  ASSERT_TRUE(file.seek(0));
+  QByteArray text = file.readAll();
+  file.close();
+  ASSERT_TRUE(text.contains("ANNOTATOR=\"alice\""));
+  // Tiers without an annotator (as another coder's ELAN file may have) become the importing coder's.
+  text.replace("ANNOTATOR=\"alice\"", "");
+  const QString anonymous = directory_.filePath("anonymous.eaf");
+  ASSERT_TRUE(writeFile(anonymous, text));
+  const auto asBob = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, anonymous, "bob");
+  ASSERT_TRUE(asBob.ok) << asBob.message.toStdString();
+  std::vector<CodedEvent> bobs, alices;
+  for (const auto& e : storedEvents()) (e.coder == "bob" ? bobs : alices).push_back(e);
+  ASSERT_EQ(bobs.size(), 2u);
+  EXPECT_EQ(alices.size(), 2u);
+  expectEvent(bobs[0], labels::kRobotPeekaboo, 10, 20);
+  expectEvent(bobs[1], labels::kHumanPeekaboo, 22, 30);
+  for (const auto& e : bobs) EXPECT_EQ(e.source, eiha::sessions::CodedEventSource::Imported);
+}
+
+TEST_F(CodeMode, PlayerKeysPlaySpeedJumpToEventEdgesAndSelectTracks) {
+  page_->setCoder("alice");
+  // Events at hand-picked times (not frame times), stored through a connection of the test's own.
+  {
+    eiha::sessions::Database database;
+    eiha::sessions::StoreOptions options;
+    options.recoverInterrupted = false;
+    database.openOrThrow(databasePath_.toStdString(), options);
+    eiha::sessions::CodingDao store(database);
+    auto add = [&](std::string_view label, int64_t start, int64_t end) {
+      CodedEvent e;
+      e.trialId = trialId_;
+      e.coder = "alice";
+      e.label = std::string(label);
+      e.start_ms = start;
+      e.end_ms = end;
+      store.insertEvent(e);
+    };
+    add(labels::kRobotPeekaboo, 1'234, 2'500);
+    add(labels::kNote, 7'000, 7'000);
+    add(labels::kHumanDrumming, 9'100, 9'900);
+  }
+  ASSERT_TRUE(page_->openTrial(databasePath_, trialId_)) << page_->lastError().toStdString();
+  page_->setFocus();
+  ASSERT_EQ(page_->timeline()->selectedTrack(), QStringLiteral("coder:alice"));
+
+  // Ctrl+Right / Ctrl+Left: every start and end of the selected track, in order, then no farther.
+  page_->setPlayhead(0);
+  for (int64_t edge : {1'234, 2'500, 7'000, 9'100, 9'900}) {
+    key(Qt::Key_Right, Qt::ControlModifier);
+    EXPECT_EQ(page_->playhead(), edge);
+  }
+  key(Qt::Key_Right, Qt::ControlModifier);
+  EXPECT_EQ(page_->playhead(), 9'900);
+  for (int64_t edge : {9'100, 7'000, 2'500, 1'234}) {
+    key(Qt::Key_Left, Qt::ControlModifier);
+    EXPECT_EQ(page_->playhead(), edge);
+  }
+  key(Qt::Key_Left, Qt::ControlModifier);
+  EXPECT_EQ(page_->playhead(), 1'234);
+  page_->setPlayhead(8'000);  // between edges
+  key(Qt::Key_Left, Qt::ControlModifier);
+  EXPECT_EQ(page_->playhead(), 7'000);
+
+  // Up / Down: the track above the coder's is the proposed turns, below it the criterion.
+  key(Qt::Key_Up);
+  EXPECT_EQ(page_->timeline()->selectedTrack(), QStringLiteral("proposed"));
+  key(Qt::Key_Down);
+  EXPECT_EQ(page_->timeline()->selectedTrack(), QStringLiteral("coder:alice"));
+  key(Qt::Key_Down);
+  EXPECT_EQ(page_->timeline()->selectedTrack(), QStringLiteral("criterion"));
+  key(Qt::Key_Down);  // the last track: stays
+  EXPECT_EQ(page_->timeline()->selectedTrack(), QStringLiteral("criterion"));
+
+  // [ and ]: 1x down to 0.5x and 0.25x, no slower; up to 4x, no faster.
+  EXPECT_EQ(page_->speed(), 1.0);
+  for (double expected : {0.5, 0.25, 0.25}) {
+    key(Qt::Key_BracketLeft);
+    EXPECT_EQ(page_->speed(), expected);
+  }
+  for (double expected : {0.5, 1.0, 2.0, 4.0, 4.0}) {
+    key(Qt::Key_BracketRight);
+    EXPECT_EQ(page_->speed(), expected);
+  }
+
+  // Space plays (the playhead moves on), Space again pauses (it stays).
+  page_->setPlayhead(frameTimes_[10]);
+  key(Qt::Key_Space);
+  EXPECT_TRUE(page_->playing());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return page_->playhead() > frameTimes_[12]; }, 5000));
+  key(Qt::Key_Space);
+  EXPECT_FALSE(page_->playing());
+  const int64_t paused = page_->playhead();
+  QTest::qWait(100);
+  EXPECT_EQ(page_->playhead(), paused);
+}
+
+TEST_F(CodeMode, TheNoteKeyAsksForTheTextAndEscCodesNothing) {
+  page_->setCoder("alice");
+  page_->setPlayhead(frameTimes_[40]);
+  key(Qt::Key_N);
+  QInputDialog* prompt = notePrompt();
+  ASSERT_NE(prompt, nullptr);
+  EXPECT_TRUE(prompt->labelText().contains(eiha::widgets::formatTime_ms(frameTimes_[40])))
+      << prompt->labelText().toStdString();
+  QTest::keyClick(prompt, Qt::Key_Escape);
+  EXPECT_EQ(notePrompt(), nullptr);
+  EXPECT_TRUE(storedEvents().empty());
+  keysToThePage();
+  // Answered: stored at the time of the key press with its text, even if the playhead moved since.
+  key(Qt::Key_N);
+  page_->setPlayhead(frameTimes_[60]);
+  answerNote("partner laughs");
+  const auto events = storedEvents();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].label, labels::kNote);
+  EXPECT_EQ(events[0].start_ms, frameTimes_[40]);
+  EXPECT_EQ(events[0].end_ms, frameTimes_[40]);
+  EXPECT_EQ(events[0].comment, "partner laughs");
+  // Undone like any coded event.
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(storedEvents().empty());
+}
+
+TEST_F(CodeMode, SchemeDialogEditsACodeAndItsNewKeyCodesTheNewName) {
+  page_->setCoder("alice");
+  const std::string other(labels::kOtherRobotAction);
+  int64_t otherId = 0;
+  for (const auto& c : page_->scheme())
+    if (c.name == other) otherId = c.id;
+  ASSERT_NE(otherId, 0);
+  // In the dialog (as Coding scheme... opens it): the O code becomes "robot waves", key W, a point code.
+  eiha::app::CodeSchemeDialog dialog(page_->scheme(), page_->reservedKeys());
+  QTableWidget* table = dialog.table();
+  int row = -1;
+  for (int r = 0; r < table->rowCount(); ++r)
+    if (table->item(r, 1)->text().toStdString() == other) row = r;
+  ASSERT_GE(row, 0);
+  // Space is a Code mode key: refused, the dialog stays open and says why.
+  table->item(row, 0)->setText("Space");
+  dialog.accept();
+  EXPECT_EQ(dialog.result(), QDialog::Rejected);
+  EXPECT_TRUE(dialog.problem().contains("Space") && dialog.problem().contains("Play / pause"))
+      << dialog.problem().toStdString();
+  table->item(row, 0)->setText("W");
+  table->item(row, 1)->setText("robot waves");
+  auto* kind = qobject_cast<QComboBox*>(table->cellWidget(row, 2));
+  ASSERT_NE(kind, nullptr);
+  kind->setCurrentIndex(1);  // point
+  dialog.accept();
+  ASSERT_EQ(dialog.result(), QDialog::Accepted) << dialog.problem().toStdString();
+  page_->setScheme(dialog.codes());
+  ASSERT_TRUE(page_->lastError().isEmpty()) << page_->lastError().toStdString();
+  // Stored under the same id, read back through a connection of the test's own.
+  {
+    eiha::sessions::Database database;
+    eiha::sessions::StoreOptions options;
+    options.recoverInterrupted = false;
+    database.openOrThrow(databasePath_.toStdString(), options);
+    bool found = false;
+    for (const auto& c : eiha::sessions::CodingDao(database).codes("code-study"))
+      if (c.id == otherId) {
+        found = true;
+        EXPECT_EQ(c.name, "robot waves");
+        EXPECT_EQ(c.key, "W");
+        EXPECT_EQ(c.kind, eiha::sessions::CodeKind::Point);
+      }
+    EXPECT_TRUE(found);
+  }
+  // W codes the new name at once (a point); O codes nothing any more.
+  page_->setPlayhead(frameTimes_[30]);
+  key(Qt::Key_O);
+  EXPECT_FALSE(page_->openCode());
+  key(Qt::Key_W);
+  const auto events = storedEvents();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].label, "robot waves");
+  EXPECT_EQ(events[0].start_ms, frameTimes_[30]);
+  EXPECT_EQ(events[0].end_ms, frameTimes_[30]);
+}
+
+TEST_F(CodeMode, TheCoderNameIsRememberedAcrossRestarts) {
+  page_->setCoder("dora");
+  delete page_;
+  // Written to the settings file (a temporary folder's INI file here), not only kept in memory.
+  const QString file = QSettings().fileName();
+  ASSERT_TRUE(file.startsWith(directory_.path())) << file.toStdString();
+  QFile ini(file);
+  ASSERT_TRUE(ini.open(QIODevice::ReadOnly)) << file.toStdString();
+  EXPECT_TRUE(ini.readAll().contains("coder=dora"));
+  page_ = new CodePage;
+  EXPECT_EQ(page_->coder(), QStringLiteral("dora"));
+  ASSERT_TRUE(page_->openTrial(databasePath_, trialId_)) << page_->lastError().toStdString();
+  EXPECT_EQ(page_->coder(), QStringLiteral("dora"));
+  EXPECT_NE(page_->timeline()->track("coder:dora"), nullptr);
 }
 
 TEST_F(CodeMode, ImportErrorsNameTheFileAndLine) {
   const QString csv = directory_.filePath("bad.csv");
-  QFile file(csv);
-  ASSERT_TRUE(file.open(QIODevice::WriteOnly));
-  file.write("label,start_ms,end_ms\nrobot peek-a-boo turn,100,200\nhuman peek-a-boo turn,soon,300\n");
-  file.close();
+  ASSERT_TRUE(writeFile(csv, "label,start_ms,end_ms\nrobot peek-a-boo turn,100,200\nhuman peek-a-boo turn,soon,300\n"));
   const auto outcome = eiha::app::importAnnotationFile(page_, databasePath_, trialId_, csv, "alice");
   EXPECT_FALSE(outcome.ok);
   EXPECT_TRUE(outcome.message.contains("bad.csv") && outcome.message.contains("line 3"))
@@ -535,4 +795,287 @@ TEST_F(CodeModeOnPostgresql, TwoDesksSeeEachOthersEventsAndEditsMadeWhileTheServ
   page_->selectEvent(page_->coderEvents()[1].id);
   page_->commentSelected("after the outage");
   EXPECT_EQ(storedEvents()[1].comment, "after the outage");
+}
+
+namespace {
+
+/// The window in Code mode on a recorded 20 s trial (the study in databasePath_).
+class CodeWindow : public eiha::app::testing::WorkbenchTest {
+ protected:
+  void SetUp() override {
+    WorkbenchTest::SetUp();
+    trialId_ = eiha::app::testing::recordCodeTrial(databasePath_, 200);
+    window_ = std::make_unique<eiha::app::MainWindow>();
+    window_->resize(1600, 1000);
+    window_->runPage()->setup()->setDatabasePath(directory_.filePath("live.sqlite"));
+    window_->setMode(eiha::app::MainWindow::Mode::Code);
+    window_->show();
+    window_->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
+    code_ = window_->codePage();
+    ASSERT_TRUE(code_->openTrial(databasePath_, trialId_)) << code_->lastError().toStdString();
+    code_->setFocus();
+  }
+  void TearDown() override { window_.reset(); }
+
+  std::vector<eiha::sessions::VideoLink> storedLinks() {
+    eiha::sessions::Database database;
+    eiha::sessions::StoreOptions options;
+    options.recoverInterrupted = false;
+    database.openOrThrow(databasePath_.toStdString(), options);
+    return eiha::sessions::CodingDao(database).videoLinks(trialId_);
+  }
+  QAction* action(const char* name) { return window_->findChild<QAction*>(QString::fromLatin1(name)); }
+  /// Trial > Link external video..., filled in and confirmed with its Link button; the dialog (gone if it linked).
+  QPointer<eiha::app::LinkVideoDialog> linkThroughTheMenu(const QString& path, int offset_ms) {
+    QAction* link = action("linkVideoAction");
+    EXPECT_TRUE(link && link->isEnabled());
+    if (!link) return nullptr;
+    link->trigger();
+    QPointer<eiha::app::LinkVideoDialog> dialog;
+    for (auto* d : window_->findChildren<eiha::app::LinkVideoDialog*>())
+      if (d->isVisible()) dialog = d;  // (an earlier one may wait for its deletion)
+    EXPECT_TRUE(dialog && dialog->isVisible());
+    if (!dialog) return nullptr;
+    dialog->pathEdit()->setText(path);
+    dialog->offsetBox()->setValue(offset_ms);
+    dialog->labelEdit()->setText("room camera");
+    QTest::mouseClick(dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+    QApplication::processEvents();
+    return dialog && dialog->isVisible() ? dialog : nullptr;
+  }
+
+  int64_t trialId_ = 0;
+  std::unique_ptr<eiha::app::MainWindow> window_;
+  CodePage* code_ = nullptr;
+};
+
+/// The cells of the first column of every table of a Markdown file, split into
+/// single keys (" / ", ", " and " or " separate them), lower-cased.
+QSet<QString> keysOfMarkdownTables(const QString& path) {
+  QFile file(path);
+  EXPECT_TRUE(file.open(QIODevice::ReadOnly | QIODevice::Text)) << path.toStdString();
+  QSet<QString> keys;
+  for (const QString& line : QString::fromUtf8(file.readAll()).split(QLatin1Char('\n'))) {
+    if (!line.startsWith(QLatin1Char('|'))) continue;
+    const QString cell = line.section(QLatin1Char('|'), 1, 1).trimmed();
+    for (const QString& k : cell.split(QRegularExpression(QStringLiteral(" / |, | or ")), Qt::SkipEmptyParts))
+      keys.insert(k.trimmed().toLower());
+  }
+  return keys;
+}
+
+/// The single keys of a binding's keys text ("Return, Enter", "Wheel / Shift+wheel").
+QStringList singleKeys(const QString& keys) {
+  return keys.split(QRegularExpression(QStringLiteral(" / |, ")), Qt::SkipEmptyParts);
+}
+
+}  // namespace
+
+TEST_F(CodeWindow, ExternalVideoLinkedFromTheTrialMenuIsAlignedWithAltArrowsAndKeptAfterReopening) {
+  const QString video = QStringLiteral(EIHA_TEST_DATA_DIR "/video/Megamind.avi");
+  const std::vector<cv::Mat> decoded = decodeAll(video);
+  ASSERT_GT(decoded.size(), 100u);
+  const double fps = cv::VideoCapture(video.toStdString()).get(cv::CAP_PROP_FPS);
+  ASSERT_GT(fps, 1.0);
+  const int64_t frame_ms = std::llround(1000.0 / fps);  // one shift of Alt+Right
+
+  EXPECT_FALSE(action("unlinkVideoAction")->isEnabled());
+  window_->setMode(eiha::app::MainWindow::Mode::Explore);  // linking brings the Code mode back
+  ASSERT_EQ(linkThroughTheMenu(video, 1500), nullptr);
+  EXPECT_EQ(window_->mode(), eiha::app::MainWindow::Mode::Code);
+  EXPECT_TRUE(action("unlinkVideoAction")->isEnabled());
+  auto links = storedLinks();
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].offset_ms, 1500);
+  EXPECT_EQ(links[0].label, "room camera");
+  EXPECT_EQ(QString::fromStdString(links[0].path), QFileInfo(video).absoluteFilePath());
+
+  // Aligned one frame later with Alt+Right, stored at once.
+  window_->activateWindow();  // back from the dialog (a window manager's part)
+  ASSERT_TRUE(QTest::qWaitFor([this] { return QGuiApplication::focusWindow() == window_->windowHandle(); }));
+  code_->setFocus();
+  QTest::keyClick(code_, Qt::Key_Right, Qt::AltModifier);
+  const int64_t offset = 1500 + frame_ms;
+  links = storedLinks();
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].offset_ms, offset);
+
+  // Reopened (as after a restart): the stored offset, and at trial time t the
+  // frame OpenCV decodes at video time t - offset (mid-frame, so no rounding decides).
+  window_ = std::make_unique<eiha::app::MainWindow>();
+  window_->setMode(eiha::app::MainWindow::Mode::Code);
+  window_->show();
+  code_ = window_->codePage();
+  ASSERT_TRUE(code_->openTrial(databasePath_, trialId_)) << code_->lastError().toStdString();
+  ASSERT_TRUE(code_->externalLink());
+  EXPECT_EQ(code_->externalLink()->offset_ms, offset);
+  auto* external = code_->player(CodePage::VideoLayout::External);
+  ASSERT_TRUE(external->hasVideo());
+  for (int k : {0, 50, 137}) {
+    const int64_t t = offset + std::llround((k + 0.5) * 1000.0 / fps);
+    code_->setPlayhead(t);
+    ASSERT_EQ(external->shownFrame(), k) << "trial time " << t;
+    EXPECT_EQ(maxDifference(external->image(), decoded[size_t(k)]), 0) << "frame " << k;
+  }
+
+  // Trial > Remove external video link: gone from the store and the view; the file stays.
+  action("unlinkVideoAction")->trigger();
+  EXPECT_TRUE(storedLinks().empty());
+  EXPECT_FALSE(external->hasVideo());
+  EXPECT_FALSE(action("unlinkVideoAction")->isEnabled());
+  EXPECT_TRUE(QFileInfo::exists(video));
+}
+
+TEST_F(CodeWindow, LinkingAFileThatIsNoVideoNamesTheFileAndStoresNothing) {
+  const QString text = directory_.filePath("notes.txt");
+  ASSERT_TRUE(writeFile(text, "not a video\n"));
+  for (const QString& path : {text, directory_.filePath("missing.mp4")}) {
+    QPointer<eiha::app::LinkVideoDialog> dialog = linkThroughTheMenu(path, 0);
+    ASSERT_TRUE(dialog) << "the dialog closed on " << path.toStdString();
+    EXPECT_TRUE(dialog->problem().contains(path)) << dialog->problem().toStdString();
+    dialog->reject();
+    EXPECT_TRUE(storedLinks().empty());
+    EXPECT_FALSE(code_->externalLink());
+  }
+}
+
+TEST_F(CodeWindow, SpaceIsPauseInRunModeAndPlayPauseInCodeMode) {
+  auto* controller = window_->trialController();
+  QSignalSpy started(controller, &eiha::app::LiveTrialController::trialStarted);
+  QSignalSpy finished(controller, &eiha::app::LiveTrialController::trialFinished);
+  window_->runPage()->controls()->setSpeed(1.0);
+  window_->runPage()->controls()->startAction()->trigger();
+  ASSERT_TRUE(started.count() > 0 || started.wait(30000));
+  ASSERT_TRUE(controller->isRunning());
+  // Code mode: Space plays and pauses the video; the live trial goes on.
+  code_->setFocus();
+  QTest::keyClick(code_, Qt::Key_Space);
+  EXPECT_TRUE(code_->playing());
+  EXPECT_FALSE(controller->isPaused());
+  QTest::keyClick(code_, Qt::Key_Space);
+  EXPECT_FALSE(code_->playing());
+  EXPECT_FALSE(controller->isPaused());
+  // Run mode: Space pauses and resumes the trial.
+  window_->setMode(eiha::app::MainWindow::Mode::Run);
+  window_->runPage()->setFocus();
+  QTest::keyClick(window_->runPage(), Qt::Key_Space);
+  EXPECT_TRUE(controller->isPaused());
+  EXPECT_FALSE(code_->playing());
+  QTest::keyClick(window_->runPage(), Qt::Key_Space);
+  EXPECT_FALSE(controller->isPaused());
+  controller->stop();
+  ASSERT_TRUE(finished.count() > 0 || finished.wait(30000));
+}
+
+TEST_F(CodeWindow, ShortcutsDialogShowsEveryKeyOfTheWindowAndTheDocsListEveryKeyOfTheDialog) {
+  window_->setMode(eiha::app::MainWindow::Mode::Run);  // Space belongs to Pause here
+  // Every shortcut anywhere in the window, found on its own.
+  QSet<QString> keys;
+  for (QAction* a : window_->findChildren<QAction*>())
+    for (const QKeySequence& k : a->shortcuts()) keys.insert(k.toString(QKeySequence::NativeText));
+  for (QShortcut* s : window_->findChildren<QShortcut*>()) keys.insert(s->key().toString(QKeySequence::NativeText));
+  for (const char* k : {"F5", "Space", "Shift+F5", "Ctrl+1", "Ctrl+5", "Ctrl+F1", "Ctrl+F4", "Ctrl+/", "Esc", "Left",
+                        "Alt+Right", "Ctrl+Z", "R", "N"})
+    EXPECT_TRUE(keys.contains(k)) << k;
+  // Help > Keyboard shortcuts (Ctrl+/).
+  QTest::keyClick(window_.get(), Qt::Key_Slash, Qt::ControlModifier);
+  auto* dialog = window_->findChild<eiha::app::KeyboardShortcutsDialog*>();
+  ASSERT_TRUE(dialog && dialog->isVisible());
+  QSet<QString> shown;
+  bool emergencyStop = false;
+  for (int row = 0; row < dialog->table()->rowCount(); ++row) {
+    for (const QString& k : singleKeys(dialog->table()->item(row, 1)->text())) shown.insert(k);
+    emergencyStop |= dialog->table()->item(row, 0)->text() == "Run mode" &&
+                     dialog->table()->item(row, 1)->text() == "Esc" &&
+                     dialog->table()->item(row, 2)->text().contains("Emergency stop");
+  }
+  EXPECT_TRUE(emergencyStop);
+  for (const QString& k : keys) EXPECT_TRUE(shown.contains(k)) << "not in the dialog: " << k.toStdString();
+  // Every key of the dialog is in a key table of docs/workbench.md.
+  const QSet<QString> documented = keysOfMarkdownTables(QStringLiteral(EIHA_SOURCE_DIR "/docs/workbench.md"));
+  for (int row = 0; row < dialog->table()->rowCount(); ++row)
+    for (const QString& k : singleKeys(dialog->table()->item(row, 1)->text()))
+      EXPECT_TRUE(documented.contains(k.toLower())) << "not in docs/workbench.md: " << k.toStdString() << " ("
+                                                    << dialog->table()->item(row, 2)->text().toStdString() << ")";
+}
+
+TEST_F(CodeWindow, CodingSchemeRefusesTheWindowsKeysNamingWhatTheyDo) {
+  struct Taken {
+    const char* key;
+    const char* what;
+  };
+  for (const Taken& t :
+       {Taken{"F5", "Start"}, Taken{"Shift+F5", "Stop"}, Taken{"Ctrl+3", "Speed 5x"}, Taken{"Ctrl+F2", "Explore mode"},
+        Taken{"Ctrl+/", "Keyboard shortcuts"}, Taken{"Esc", "Cancel the open state event"},
+        Taken{"Space", "Play / pause"}, Taken{"Alt+T", "Trial menu"}}) {
+    eiha::app::CodeSchemeDialog dialog(code_->scheme(), code_->reservedKeys());
+    dialog.table()->item(0, 0)->setText(t.key);
+    dialog.accept();
+    EXPECT_EQ(dialog.result(), QDialog::Rejected) << t.key;
+    EXPECT_TRUE(dialog.problem().contains(t.key) && dialog.problem().contains(t.what))
+        << t.key << ": " << dialog.problem().toStdString();
+  }
+  // A free key is taken.
+  eiha::app::CodeSchemeDialog dialog(code_->scheme(), code_->reservedKeys());
+  dialog.table()->item(0, 0)->setText("P");
+  dialog.accept();
+  EXPECT_EQ(dialog.result(), QDialog::Accepted) << dialog.problem().toStdString();
+}
+
+class CodeInterrupted : public eiha::app::testing::WorkbenchTest {};
+
+TEST_F(CodeInterrupted, AnInterruptedTrialOpensWithItsVideoLogAndCodedEvents) {
+  // 120 steps (12 s) recorded with video, then the recorder goes while the trial runs.
+  int64_t trialId = 0;
+  {
+    eiha::app::TrialRunnerConfig config;
+    config.seed = 5;
+    config.study = "code-study";
+    eiha::app::TrialRunner trial(config);
+    auto recorder = eiha::app::makeTrialRecorder(databasePath_.toStdString(), /*waitForVideo=*/true);
+    auto* recording = dynamic_cast<eiha::app::TrialRecording*>(recorder.get());
+    ASSERT_NE(recording, nullptr);
+    trial.addObserver(recorder.get());
+    trial.setRenderImages(true);
+    for (int i = 0; i < 120; ++i) ASSERT_TRUE(trial.stepFrame());
+    ASSERT_TRUE(recording->flush());
+    trialId = *recording->trialId();
+    recorder.reset();
+  }
+  ASSERT_EQ(trialRow(trialId).status, "interrupted");
+  {
+    eiha::sessions::Database database;
+    eiha::sessions::StoreOptions options;
+    options.recoverInterrupted = false;
+    database.openOrThrow(databasePath_.toStdString(), options);
+    CodedEvent e;
+    e.trialId = trialId;
+    e.coder = "erin";
+    e.label = std::string(labels::kRobotPeekaboo);
+    e.start_ms = 2'000;
+    e.end_ms = 3'500;
+    eiha::sessions::CodingDao(database).insertEvent(e);
+  }
+  CodePage page;
+  page.resize(1400, 900);
+  page.show();
+  ASSERT_TRUE(page.openTrial(databasePath_, trialId)) << page.lastError().toStdString();
+  EXPECT_EQ(page.trial()->trial.status, "interrupted");
+  // The robot camera's video: its frames, shown at the playhead.
+  auto* robot = page.player(CodePage::VideoLayout::RobotCamera);
+  ASSERT_TRUE(robot->hasVideo());
+  EXPECT_GE(robot->frameCount(), 100);
+  page.setPlayhead(5'000);
+  ASSERT_TRUE(robot->shownFrame());
+  EXPECT_FALSE(robot->image().isNull());
+  // The robot's logged actions and the coded event.
+  const auto* actions = page.timeline()->track("actions");
+  ASSERT_NE(actions, nullptr);
+  EXPECT_FALSE(actions->items.empty());
+  const auto* erin = page.timeline()->track("coder:erin");
+  ASSERT_NE(erin, nullptr);
+  ASSERT_EQ(erin->items.size(), 1u);
+  EXPECT_EQ(erin->items[0].start_ms, 2'000);
+  EXPECT_EQ(erin->items[0].end_ms, 3'500);
 }
