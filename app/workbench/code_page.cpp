@@ -981,8 +981,8 @@ bool CodePage::linkVideo(const QString& path, int64_t offset_ms, const QString& 
     externalLink_ = link;
     lastError_.clear();
   } catch (const std::exception& error) {
-    lastError_ =
-        tr("Cannot link %1 to trial %2: %3").arg(path).arg(trial_->trial.id).arg(QString::fromUtf8(error.what()));
+    // The reason names the file (OpenCV's message and the checks' above do).
+    lastError_ = tr("Cannot link a video to trial %1: %2").arg(trial_->trial.id).arg(QString::fromUtf8(error.what()));
     return false;
   }
   showExternal();

@@ -121,7 +121,8 @@ QString CodeSchemeDialog::problem() const {
     for (const CodeKeyBinding& taken : reserved_) {
       const QStringList takenKeys = taken.keys.split(QStringLiteral(", "));
       if (takenKeys.contains(native) || takenKeys.contains(key))
-        return tr("Row %1: the key %2 is taken: it is \"%3\" (Help > Keyboard shortcuts). Choose another key.")
+        return tr("Row %1: %2 is already the key of \"%3\"; choose another key (Help > Keyboard shortcuts "
+                  "lists them all).")
             .arg(row)
             .arg(native, taken.action);
     }

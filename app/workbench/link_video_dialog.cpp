@@ -50,13 +50,12 @@ LinkVideoDialog::LinkVideoDialog(CodePage* page, QWidget* parent) : QDialog(pare
     label_->setText(QString::fromStdString(link->label));
     offset_->setValue(static_cast<int>(std::clamp<int64_t>(link->offset_ms, -kOffsetLimit_ms, kOffsetLimit_ms)));
   }
-  auto* help =
-      new QLabel(tr("Offset: the trial time at which the video starts (negative when it started before the trial), "
-                    "so trial time = video time + offset. Leave it at 0 if unknown, then align the video in Code "
-                    "mode on one event visible in both: put the playhead on it in a recorded camera and press "
-                    "Alt+Left / Alt+Right until the external video shows the same moment (each press shifts it one "
-                    "of its frames and is stored)."),
-                 this);
+  auto* help = new QLabel(tr("The offset is the trial time at which the video starts: trial time = video time + "
+                             "offset (negative if the video started before the trial). If unknown, leave 0 and "
+                             "align it in Code mode: put the playhead on an event in a recorded camera, then press "
+                             "Alt+Left / Alt+Right until the external video shows the same moment (one of its frames "
+                             "per press, stored at once)."),
+                          this);
   help->setWordWrap(true);
   problem_ = new QLabel(this);
   problem_->setObjectName(QStringLiteral("linkVideoProblem"));
@@ -93,7 +92,13 @@ void LinkVideoDialog::accept() {
     why = page_->lastError();
   problem_->setText(why);
   problem_->setVisible(!why.isEmpty());
-  if (why.isEmpty()) QDialog::accept();
+  if (why.isEmpty()) {
+    QDialog::accept();
+    return;
+  }
+  // The wrapped reason may need more lines than the dialog has room for: grow to fit.
+  layout()->activate();
+  resize(width(), std::max(height(), heightForWidth(width())));
 }
 
 }  // namespace eiha::app

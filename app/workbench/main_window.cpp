@@ -243,7 +243,7 @@ std::vector<CodeKeyBinding> MainWindow::windowKeyBindings() const {
     for (QAction* action : menu->actions()) {
       if (action == pause) {
         keys.push_back({kPauseKey.toString(QKeySequence::NativeText),
-                        tr("Pause / resume the trial (outside Code mode, where Space plays / pauses the video)")});
+                        tr("Pause / resume the trial (in Code mode Space plays / pauses the video instead)")});
         continue;
       }
       QStringList names;

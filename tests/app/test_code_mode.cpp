@@ -804,6 +804,8 @@ class CodeWindow : public eiha::app::testing::WorkbenchTest {
  protected:
   void SetUp() override {
     WorkbenchTest::SetUp();
+    // The window's default study (read at start) in the temporary folder, not the user's.
+    qputenv("XDG_DATA_HOME", directory_.filePath("xdg").toLocal8Bit());
     trialId_ = eiha::app::testing::recordCodeTrial(databasePath_, 200);
     window_ = std::make_unique<eiha::app::MainWindow>();
     window_->resize(1600, 1000);
@@ -816,7 +818,10 @@ class CodeWindow : public eiha::app::testing::WorkbenchTest {
     ASSERT_TRUE(code_->openTrial(databasePath_, trialId_)) << code_->lastError().toStdString();
     code_->setFocus();
   }
-  void TearDown() override { window_.reset(); }
+  void TearDown() override {
+    window_.reset();
+    qunsetenv("XDG_DATA_HOME");
+  }
 
   std::vector<eiha::sessions::VideoLink> storedLinks() {
     eiha::sessions::Database database;
@@ -934,6 +939,7 @@ TEST_F(CodeWindow, LinkingAFileThatIsNoVideoNamesTheFileAndStoresNothing) {
     QPointer<eiha::app::LinkVideoDialog> dialog = linkThroughTheMenu(path, 0);
     ASSERT_TRUE(dialog) << "the dialog closed on " << path.toStdString();
     EXPECT_TRUE(dialog->problem().contains(path)) << dialog->problem().toStdString();
+    EXPECT_GE(dialog->height(), dialog->heightForWidth(dialog->width()));  // the reason shown whole
     dialog->reject();
     EXPECT_TRUE(storedLinks().empty());
     EXPECT_FALSE(code_->externalLink());
@@ -1079,3 +1085,4 @@ TEST_F(CodeInterrupted, AnInterruptedTrialOpensWithItsVideoLogAndCodedEvents) {
   EXPECT_EQ(erin->items[0].start_ms, 2'000);
   EXPECT_EQ(erin->items[0].end_ms, 3'500);
 }
+
