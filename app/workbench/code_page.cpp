@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 
+#include "app/runtime/video_link.h"
 #include "app/workbench/code_commands.h"
 #include "app/workbench/code_scheme_dialog.h"
 #include "app/workbench/code_session.h"
@@ -961,27 +962,12 @@ bool CodePage::linkVideo(const QString& path, int64_t offset_ms, const QString& 
     return false;
   }
   try {
-    // Opened first: a file OpenCV cannot read is refused before anything is stored.
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    if (!QFileInfo(absolute).isFile()) throw std::runtime_error(tr("no such file %1").arg(absolute).toStdString());
-    CodeVideoSource check(absolute.toStdString());
-    if (check.reportedFrameCount() < 1)
-      throw std::runtime_error(tr("no video frames in %1").arg(absolute).toStdString());
-    sessions::VideoLink link;
-    link.trialId = trial_->trial.id;
-    link.path = absolute.toStdString();
-    link.label = label.trimmed().toStdString();
-    link.offset_ms = offset_ms;
-    if (externalLink_) {
-      link.id = externalLink_->id;
-      session_->store().updateVideoLink(link);
-    } else {
-      link.id = session_->store().insertVideoLink(link);
-    }
-    externalLink_ = link;
+    // The trial's first link is the one shown (externalLink_): linking again replaces it.
+    externalLink_ = linkTrialVideo(session_->store(), trial_->trial.id, path.toStdString(), offset_ms,
+                                   label.trimmed().toStdString());
     lastError_.clear();
   } catch (const std::exception& error) {
-    // The reason names the file (OpenCV's message and the checks' above do).
+    // linkTrialVideo's reasons name the file.
     lastError_ = tr("Cannot link a video to trial %1: %2").arg(trial_->trial.id).arg(QString::fromUtf8(error.what()));
     return false;
   }

@@ -17,6 +17,7 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QPointer>
+#include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSet>
@@ -1086,3 +1087,69 @@ TEST_F(CodeInterrupted, AnInterruptedTrialOpensWithItsVideoLogAndCodedEvents) {
   EXPECT_EQ(erin->items[0].end_ms, 3'500);
 }
 
+class CodeLinkVideoCommand : public eiha::app::testing::WorkbenchTest {
+ protected:
+  /// Runs `eiha link-video --db <study> ARGS...`; (exit code, stdout, stderr).
+  std::tuple<int, QString, QString> run(const QStringList& args) {
+    QProcess eiha;
+    eiha.start(QStringLiteral(EIHA_BINARY_DIR "/app/eiha"), QStringList{"link-video", "--db", databasePath_} + args);
+    if (!eiha.waitForFinished(60'000)) ADD_FAILURE() << "eiha link-video did not finish";
+    return {eiha.exitCode(), QString::fromUtf8(eiha.readAllStandardOutput()),
+            QString::fromUtf8(eiha.readAllStandardError())};
+  }
+  std::vector<eiha::sessions::VideoLink> storedLinks(int64_t trialId) {
+    eiha::sessions::Database database;
+    eiha::sessions::StoreOptions options;
+    options.recoverInterrupted = false;
+    database.openOrThrow(databasePath_.toStdString(), options);
+    return eiha::sessions::CodingDao(database).videoLinks(trialId);
+  }
+};
+
+TEST_F(CodeLinkVideoCommand, LinksListsReplacesAndRemovesAndNamesAFileItCannotRead) {
+  const int64_t trialId = eiha::app::testing::recordCodeTrial(databasePath_, 30);
+  const QString trial = QString::number(trialId);
+  const QString video = QStringLiteral(EIHA_TEST_DATA_DIR "/video/Megamind.avi");
+  auto [code, out, err] = run({"--trial", trial, "--offset-ms=-250", "--label", "room camera", video});
+  ASSERT_EQ(code, 0) << err.toStdString();
+  auto links = storedLinks(trialId);
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(QString::fromStdString(links[0].path), video);
+  EXPECT_EQ(links[0].offset_ms, -250);
+  EXPECT_EQ(links[0].label, "room camera");
+  // Listed.
+  std::tie(code, out, err) = run({"--trial", trial});
+  EXPECT_EQ(code, 0);
+  EXPECT_TRUE(out.contains(video) && out.contains("-250") && out.contains("room camera")) << out.toStdString();
+  // A file that is no video: refused naming it, the link as it was.
+  const QString text = directory_.filePath("notes.txt");
+  ASSERT_TRUE(writeFile(text, "not a video\n"));
+  std::tie(code, out, err) = run({"--trial", trial, text});
+  EXPECT_EQ(code, 1);
+  EXPECT_TRUE(err.contains(text)) << err.toStdString();
+  links = storedLinks(trialId);
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].offset_ms, -250);
+  // Linking again replaces the link; the Code mode shows it at its offset.
+  std::tie(code, out, err) = run({"--trial", trial, "--offset-ms", "400", video});
+  ASSERT_EQ(code, 0) << err.toStdString();
+  links = storedLinks(trialId);
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].offset_ms, 400);
+  {
+    CodePage page;
+    ASSERT_TRUE(page.openTrial(databasePath_, trialId)) << page.lastError().toStdString();
+    ASSERT_TRUE(page.externalLink());
+    EXPECT_EQ(page.player(CodePage::VideoLayout::External)->offset(), 400);
+    EXPECT_TRUE(page.player(CodePage::VideoLayout::External)->hasVideo());
+  }
+  // Removed; the file stays.
+  std::tie(code, out, err) = run({"--trial", trial, "--remove"});
+  EXPECT_EQ(code, 0) << err.toStdString();
+  EXPECT_TRUE(storedLinks(trialId).empty());
+  EXPECT_TRUE(QFileInfo::exists(video));
+  // An unknown trial is named.
+  std::tie(code, out, err) = run({"--trial", "999", video});
+  EXPECT_NE(code, 0);
+  EXPECT_TRUE(err.contains("999")) << err.toStdString();
+}
