@@ -14,6 +14,7 @@
 #include <algorithm>
 
 #include "app/workbench/code_page.h"
+#include "app/workbench/code_session.h"
 
 namespace eiha::app {
 
@@ -46,7 +47,7 @@ LinkVideoDialog::LinkVideoDialog(CodePage* page, QWidget* parent) : QDialog(pare
   offset_->setSuffix(tr(" ms"));
   offset_->setGroupSeparatorShown(true);
   if (const auto& link = page->externalLink()) {
-    path_->setText(QString::fromStdString(link->path));
+    if (page->session()) path_->setText(QString::fromStdString(page->session()->store().absoluteVideoPath(*link)));
     label_->setText(QString::fromStdString(link->label));
     offset_->setValue(static_cast<int>(std::clamp<int64_t>(link->offset_ms, -kOffsetLimit_ms, kOffsetLimit_ms)));
   }

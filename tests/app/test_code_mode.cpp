@@ -925,6 +925,17 @@ TEST_F(CodeWindow, ExternalVideoLinkedFromTheTrialMenuIsAlignedWithAltArrowsAndK
     EXPECT_EQ(maxDifference(external->image(), decoded[size_t(k)]), 0) << "frame " << k;
   }
 
+  // Linking again starts from the stored link.
+  action("linkVideoAction")->trigger();
+  eiha::app::LinkVideoDialog* again = nullptr;
+  for (auto* d : window_->findChildren<eiha::app::LinkVideoDialog*>())
+    if (d->isVisible()) again = d;
+  ASSERT_NE(again, nullptr);
+  EXPECT_EQ(again->pathEdit()->text(), QFileInfo(video).absoluteFilePath());
+  EXPECT_EQ(again->offsetBox()->value(), offset);
+  EXPECT_EQ(again->labelEdit()->text(), QStringLiteral("room camera"));
+  again->reject();
+
   // Trial > Remove external video link: gone from the store and the view; the file stays.
   action("unlinkVideoAction")->trigger();
   EXPECT_TRUE(storedLinks().empty());
