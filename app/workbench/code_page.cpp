@@ -616,7 +616,7 @@ void CodePage::promptNote(sessions::CodedEvent event) {
   prompt->setInputMode(QInputDialog::TextInput);
   prompt->resize(440, prompt->sizeHint().height());
   connect(prompt, &QInputDialog::textValueSelected, this, [this, event](const QString& text) mutable {
-    // The trial or the coder may not have changed behind the window-modal prompt; checked all the same.
+    // The window-modal prompt keeps the trial and the coder from changing meanwhile; checked all the same.
     if (!trial_ || trial_->trial.id != event.trialId || coder().toStdString() != event.coder) return;
     event.comment = text.trimmed().toStdString();
     pushChange(tr("Code %1").arg(q(event.label)), 0, std::nullopt, event);
