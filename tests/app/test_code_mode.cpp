@@ -772,11 +772,10 @@ TEST_F(CodeMode, ExportToBorisAndImportBackAsAnotherCoder) {
   codeState(Qt::Key_R, 10, 20);
   codeState(Qt::Key_H, 22, 30);
   page_->setPlayhead(frameTimes_[41]);
-  key(Qt::Key_N);  // a note (point event) with a comment
+  key(Qt::Key_N);  // a note (point event): its text becomes the event's comment
+  answerNote("laughs");
   const std::vector<CodedEvent> coded = storedEvents();
   ASSERT_EQ(coded.size(), 3u);
-  page_->selectEvent(coded[2].id);
-  page_->commentSelected("laughs");
   const QString boris = directory_.filePath("exports/trial.boris");
   ASSERT_TRUE(QDir(directory_.path()).mkpath("exports"));
   const auto exported =
