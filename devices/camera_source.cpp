@@ -173,15 +173,18 @@ void CameraSource::onFrame(const CameraFrame& frame) {
   bool previousFace = false;
   {
     std::lock_guard lock(frameMutex_);
-    previousFace = !latest_.faces.empty();
-    const bool first = latest_.image.empty();
-    latest_ = frame;
-    latestTaken_ = false;
-    if (first) previousFace = !face;  // announce the first state
+    previousFace = latest_.image.empty() ? !face : !latest_.faces.empty();  // the first frame announces its state
   }
+  // The event is published before the frame becomes the latest, so that whoever sees the
+  // frame also gets its event (only this worker thread writes latest_).
   if (face != previousFace) {
     publishEvent({frame.t_ms, face ? "face_found" : "face_lost", face ? 1.0 : 0.0,
                   face ? boxJson(frame.faces.front()) : std::string()});
+  }
+  {
+    std::lock_guard lock(frameMutex_);
+    latest_ = frame;
+    latestTaken_ = false;
   }
   framesProcessed_.fetch_add(1);
   emit frameProcessed(frame);
