@@ -85,35 +85,68 @@ double quantisationScale(size_t horizon) {
 
 // ---- WindowBlocks ----
 
-WindowBlocks::WindowBlocks(size_t variables, size_t horizon) : variables_(variables), horizon_(horizon) {
+WindowBlocks::WindowBlocks(size_t variables, size_t horizon, size_t chunkBlocks)
+    : variables_(variables), horizon_(horizon), chunkBlocks_(chunkBlocks) {
   if (horizon_ == 0 || horizon_ > kMaxPackedHorizon)
     throw std::invalid_argument("windows of " + std::to_string(horizon_) + " samples are not bit-sliced");
+  if (chunkBlocks_ == 0) throw std::invalid_argument("a chunk of packed windows needs at least one block");
 }
 
-void WindowBlocks::appendOverflow(const std::vector<uint32_t>& list) {
-  const size_t slot = count_;
-  if (list.empty()) {
-    overflowStart_[slot] = detail::kNoOverflow;
+WindowBlocks::Place WindowBlocks::placeOf(size_t index) const {
+  const size_t window = index % chunkWindows();
+  return {index / chunkWindows(), (window / kLanes) * variables_ * kLanes + window % kLanes, window};
+}
+
+WindowBlocks::Place WindowBlocks::appendPlace() {
+  const Place at = placeOf(count_);
+  if (at.chunk == chunks_.size()) {
+    // Allocated once, uninitialised: each block is zeroed when it is first used, so the
+    // pages are touched a block at a time, not all at once.
+    Chunk chunk;
+    chunk.words.reset(new uint64_t[chunkBlocks_ * variables_ * kLanes]);
+    chunk.quantised.reset(new uint8_t[chunkBlocks_ * variables_ * kLanes]);
+    chunk.overflowStart.reset(new uint32_t[chunkBlocks_ * kLanes]);
+    chunks_.push_back(std::move(chunk));
+  }
+  if (count_ % kLanes == 0) {
+    // A new block: lanes past size() read as constant variables without overflow.
+    Chunk& chunk = chunks_[at.chunk];
+    std::fill_n(chunk.words.get() + at.word, variables_ * kLanes, uint64_t{0});
+    std::fill_n(chunk.quantised.get() + at.word, variables_ * kLanes, uint8_t{0});
+    std::fill_n(chunk.overflowStart.get() + at.window, kLanes, detail::kNoOverflow);
+  }
+  return at;
+}
+
+void WindowBlocks::appendOverflow(Chunk& chunk, size_t window, const uint32_t* list, size_t length) {
+  if (length == 0) {
+    chunk.overflowStart[window] = detail::kNoOverflow;
     return;
   }
-  if (overflowData_.size() + list.size() + 1 >= detail::kNoOverflow)
-    throw std::length_error("packed overflow lists exceed 4 G entries");
-  overflowData_.push_back(static_cast<uint32_t>(list.size()));
-  overflowStart_[slot] = static_cast<uint32_t>(overflowData_.size());
-  overflowData_.insert(overflowData_.end(), list.begin(), list.end());
-  overflowLive_ += list.size() + 1;
+  if (chunk.overflowData.size() + length + 1 >= detail::kNoOverflow)
+    throw std::length_error("packed overflow lists of a chunk exceed 4 G entries");
+  chunk.overflowData.push_back(static_cast<uint32_t>(length));
+  chunk.overflowStart[window] = static_cast<uint32_t>(chunk.overflowData.size());
+  chunk.overflowData.insert(chunk.overflowData.end(), list, list + length);
+  chunk.overflowLive += length + 1;
+  overflowLive_ += length + 1;
+}
+
+void WindowBlocks::dropOverflow(Chunk& chunk, size_t window) {
+  const uint32_t start = chunk.overflowStart[window];
+  if (start == detail::kNoOverflow) return;
+  const size_t words = chunk.overflowData[start - 1] + size_t{1};
+  chunk.overflowLive -= words;
+  overflowLive_ -= words;
+  chunk.overflowStart[window] = detail::kNoOverflow;
 }
 
 void WindowBlocks::append(const ExperienceWindow& window) {
   checkPackable(window);
   if (window.variables() != variables_ || window.horizon() != horizon_)
     throw std::invalid_argument("experience windows differ in shape");
-  if (count_ % kLanes == 0) {
-    words_.resize(words_.size() + variables_ * kLanes, 0);
-    quantised_.resize(quantised_.size() + variables_ * kLanes, 0);
-    overflowStart_.resize(overflowStart_.size() + kLanes, detail::kNoOverflow);
-  }
-  const size_t block = count_ / kLanes, lane = count_ % kLanes;
+  const Place at = appendPlace();
+  Chunk& chunk = chunks_[at.chunk];
   const double scale = quantisationScale(horizon_);
   std::vector<uint32_t> overflow;
   for (size_t k = 0; k < variables_; ++k) {
@@ -135,11 +168,10 @@ void WindowBlocks::append(const ExperienceWindow& window) {
         word |= uint64_t{1} << (kPresenceShift + window.at(k, static_cast<size_t>(__builtin_ctzll(m[t]))));
       }
     }
-    const size_t at = (block * variables_ + k) * kLanes + lane;
-    words_[at] = word;
-    quantised_[at] = quantise(window.marginalTerm(k), scale);
+    chunk.words[at.word + k * kLanes] = word;
+    chunk.quantised[at.word + k * kLanes] = quantise(window.marginalTerm(k), scale);
   }
-  appendOverflow(overflow);
+  appendOverflow(chunk, at.window, overflow.data(), overflow.size());
   ++count_;
 }
 
@@ -147,62 +179,75 @@ void WindowBlocks::appendFrom(const WindowBlocks& other, size_t index) {
   if (other.variables_ != variables_ || other.horizon_ != horizon_)
     throw std::invalid_argument("experience windows differ in shape");
   if (index >= other.count_) throw std::out_of_range("no stored window at that index");
-  if (count_ % kLanes == 0) {
-    words_.resize(words_.size() + variables_ * kLanes, 0);
-    quantised_.resize(quantised_.size() + variables_ * kLanes, 0);
-    overflowStart_.resize(overflowStart_.size() + kLanes, detail::kNoOverflow);
-  }
-  const size_t block = count_ / kLanes, lane = count_ % kLanes, ob = index / kLanes, ol = index % kLanes;
+  const Place at = appendPlace();  // first: `other` may be this storage
+  const Place from = other.placeOf(index);
+  const Chunk& source = other.chunks_[from.chunk];
+  Chunk& chunk = chunks_[at.chunk];
   for (size_t k = 0; k < variables_; ++k) {
-    words_[(block * variables_ + k) * kLanes + lane] = other.words_[(ob * variables_ + k) * kLanes + ol];
-    quantised_[(block * variables_ + k) * kLanes + lane] = other.quantised_[(ob * variables_ + k) * kLanes + ol];
+    chunk.words[at.word + k * kLanes] = source.words[from.word + k * kLanes];
+    chunk.quantised[at.word + k * kLanes] = source.quantised[from.word + k * kLanes];
   }
-  std::vector<uint32_t> overflow;
-  if (const uint32_t start = other.overflowStart_[index]; start != detail::kNoOverflow)
-    overflow.assign(other.overflowData_.begin() + start,
-                    other.overflowData_.begin() + start + other.overflowData_[start - 1]);
-  appendOverflow(overflow);
+  std::vector<uint32_t> overflow;  // a copy: the source list may be in the chunk appended to
+  if (const uint32_t start = source.overflowStart[from.window]; start != detail::kNoOverflow)
+    overflow.assign(source.overflowData.begin() + start, source.overflowData.begin() + start + source.overflowData[start - 1]);
+  appendOverflow(chunk, at.window, overflow.data(), overflow.size());
   ++count_;
 }
 
-void WindowBlocks::compactOverflow() {
+void WindowBlocks::compactOverflow(Chunk& chunk, size_t windows) {
   std::vector<uint32_t> data;
-  data.reserve(overflowLive_);
-  for (size_t i = 0; i < count_; ++i) {
-    const uint32_t start = overflowStart_[i];
+  data.reserve(chunk.overflowLive);
+  for (size_t i = 0; i < windows; ++i) {
+    const uint32_t start = chunk.overflowStart[i];
     if (start == detail::kNoOverflow) continue;
-    const uint32_t length = overflowData_[start - 1];
+    const uint32_t length = chunk.overflowData[start - 1];
     data.push_back(length);
-    overflowStart_[i] = static_cast<uint32_t>(data.size());
-    data.insert(data.end(), overflowData_.begin() + start, overflowData_.begin() + start + length);
+    chunk.overflowStart[i] = static_cast<uint32_t>(data.size());
+    data.insert(data.end(), chunk.overflowData.begin() + start, chunk.overflowData.begin() + start + length);
   }
-  overflowData_ = std::move(data);
+  chunk.overflowData = std::move(data);
 }
 
 void WindowBlocks::moveLastTo(size_t index) {
   if (index >= count_) throw std::out_of_range("no stored window at that index");
-  const size_t last = count_ - 1;
-  if (const uint32_t start = overflowStart_[index]; start != detail::kNoOverflow)
-    overflowLive_ -= overflowData_[start - 1] + 1u;
-  if (index != last) {
-    const size_t lb = last / kLanes, ll = last % kLanes, ib = index / kLanes, il = index % kLanes;
+  const Place last = placeOf(count_ - 1), to = placeOf(index);
+  Chunk& lastChunk = chunks_[last.chunk];
+  Chunk& toChunk = chunks_[to.chunk];
+  dropOverflow(toChunk, to.window);
+  if (index != count_ - 1) {
     for (size_t k = 0; k < variables_; ++k) {
-      words_[(ib * variables_ + k) * kLanes + il] = words_[(lb * variables_ + k) * kLanes + ll];
-      quantised_[(ib * variables_ + k) * kLanes + il] = quantised_[(lb * variables_ + k) * kLanes + ll];
+      toChunk.words[to.word + k * kLanes] = lastChunk.words[last.word + k * kLanes];
+      toChunk.quantised[to.word + k * kLanes] = lastChunk.quantised[last.word + k * kLanes];
     }
-    overflowStart_[index] = overflowStart_[last];
+    const uint32_t start = lastChunk.overflowStart[last.window];
+    if (to.chunk == last.chunk) {
+      toChunk.overflowStart[to.window] = start;
+    } else if (start != detail::kNoOverflow) {
+      // The list moves to the chunk of its new place.
+      appendOverflow(toChunk, to.window, lastChunk.overflowData.data() + start, lastChunk.overflowData[start - 1]);
+      dropOverflow(lastChunk, last.window);
+    }
+  } else {
+    dropOverflow(lastChunk, last.window);
   }
   // The vacated lane reads as constant variables without overflow (lanes past size() are computed too).
-  const size_t lb = last / kLanes, ll = last % kLanes;
-  for (size_t k = 0; k < variables_; ++k) words_[(lb * variables_ + k) * kLanes + ll] = 0;
-  overflowStart_[last] = detail::kNoOverflow;
+  for (size_t k = 0; k < variables_; ++k) lastChunk.words[last.word + k * kLanes] = 0;
+  lastChunk.overflowStart[last.window] = detail::kNoOverflow;
   --count_;
-  if (count_ % kLanes == 0) {
-    words_.resize(blocks() * variables_ * kLanes);
-    quantised_.resize(blocks() * variables_ * kLanes);
-    overflowStart_.resize(blocks() * kLanes);
+  if (last.window == 0) {
+    // The last chunk is empty now: its lists are gone; keep it as the one spare.
+    std::vector<uint32_t>().swap(lastChunk.overflowData);
+    lastChunk.overflowLive = 0;
   }
-  if (overflowData_.size() > 2 * overflowLive_ + 4096) compactOverflow();
+  while (chunks_.size() > chunks() + 1) chunks_.pop_back();
+  auto compactIfSparse = [&](size_t chunkIndex) {
+    if (chunkIndex >= chunks_.size()) return;
+    Chunk& chunk = chunks_[chunkIndex];
+    if (chunk.overflowData.size() > 2 * chunk.overflowLive + 1024)
+      compactOverflow(chunk, std::min(chunkWindows(), count_ - std::min(count_, chunkIndex * chunkWindows())));
+  };
+  compactIfSparse(to.chunk);
+  if (last.chunk != to.chunk) compactIfSparse(last.chunk);
 }
 
 double WindowBlocks::bytesPerWindow() const {
@@ -213,27 +258,31 @@ double WindowBlocks::bytesPerWindow() const {
   return bytes / static_cast<double>(count_);
 }
 
-WindowBlocks::View WindowBlocks::view() const {
+WindowBlocks::View WindowBlocks::view(size_t chunk) const {
   View v;
   v.variables = static_cast<uint32_t>(variables_);
   v.horizon = static_cast<uint32_t>(horizon_);
-  v.words = words_.data();
-  v.quantised = quantised_.data();
-  v.overflowStart = overflowStart_.data();
-  v.overflowData = overflowData_.data();
+  if (chunk >= chunks() && chunk != 0) throw std::out_of_range("no chunk of packed windows at that index");
+  if (chunk >= chunks_.size()) return v;  // empty, nothing allocated yet
+  const Chunk& c = chunks_[chunk];
+  v.words = c.words.get();
+  v.quantised = c.quantised.get();
+  v.overflowStart = c.overflowStart.get();
+  v.overflowData = c.overflowData.data();
   return v;
 }
 
 size_t WindowBlocks::masksOf(size_t index, size_t k, uint64_t* masks, uint8_t* bins) const {
   if (index >= count_ || k >= variables_) throw std::out_of_range("no stored window or variable at that index");
   const uint64_t full = (uint64_t{1} << horizon_) - 1u;
-  const uint64_t word = words_[((index / kLanes) * variables_ + k) * kLanes + index % kLanes];
+  const Place at = placeOf(index);
+  const Chunk& chunk = chunks_[at.chunk];
+  const uint64_t word = chunk.words[at.word + k * kLanes];
   if (word & detail::kOverflowBit) {
     // The overflowing variables before k come first in the window's list.
-    const uint32_t* list = overflowData_.data() + overflowStart_[index];
+    const uint32_t* list = chunk.overflowData.data() + chunk.overflowStart[at.window];
     for (size_t v = 0; v < k; ++v)
-      if (words_[((index / kLanes) * variables_ + v) * kLanes + index % kLanes] & detail::kOverflowBit)
-        list += 1 + list[0];
+      if (chunk.words[at.word + v * kLanes] & detail::kOverflowBit) list += 1 + list[0];
     const size_t count = list[0];
     for (size_t t = 0; t < count; ++t) {
       masks[t] = list[1 + t] & full;
@@ -382,7 +431,7 @@ double distance(Path path, const ExperienceWindow& a, const ExperienceWindow& b)
   if (a.variables() != b.variables() || a.horizon() != b.horizon())
     throw std::invalid_argument("experience windows differ in shape");
   const ExpandedQuery query(a);
-  WindowBlocks stored(b.variables(), b.horizon());
+  WindowBlocks stored(b.variables(), b.horizon(), 1);  // one block: no chunk to allocate beyond it
   stored.append(b);
   std::vector<double> scratch(2 * kLanes * a.variables() + 1);
   double d[kLanes];

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,10 @@ constexpr size_t kLanes = 8;
 /// power of two (at most 64) with h log2 h * scale <= 255, so |S_k - q_k / scale| <= 1 / (2 scale).
 double quantisationScale(size_t horizon);
 
+/// Blocks per chunk of WindowBlocks by default: 128 blocks of 8 windows (1 024 windows, at 107
+/// variables 876 KB of words), a chunk allocated once and never moved.
+constexpr size_t kChunkBlocks = 128;
+
 /// Packed bit-plane storage of windows of one shape, structure of arrays in blocks of
 /// kLanes windows. Per window and variable:
 ///   - one 64-bit word. Each sample j has a 2-bit label, the rank of its bin among the bins
@@ -60,15 +66,30 @@ double quantisationScale(size_t horizon);
 /// Per window also a 4-byte offset into the overflow lists. That is 9 bytes per variable
 /// plus 4 (967 bytes at 107 variables), plus the rare overflow lists, and it is the whole
 /// window: window() gives back the unpacked form, bins included.
-/// A word for block b, variable k, lane l is at words()[(b * variables + k) * kLanes + l].
+///
+/// The blocks are held in chunks of chunkBlocks() blocks, each allocated once at its full
+/// size and never moved or copied: appending a window copies no stored one, whatever the
+/// count (only the list of chunk pointers grows, 8 bytes per 1 024 windows). Each chunk holds
+/// its windows' overflow lists, so their growth and compaction copy at most one chunk's
+/// lists. Window i is in chunk i / chunkWindows(), block (i % chunkWindows()) / kLanes of
+/// it; a word for block b of a chunk, variable k, lane l is at words[(b * variables + k) * kLanes + l]
+/// of the chunk's View. At most one empty chunk is kept past the last window (so that
+/// windows coming and going at a chunk's edge do not allocate every time).
 class WindowBlocks {
  public:
-  WindowBlocks(size_t variables, size_t horizon);
+  /// `chunkBlocks` >= 1: blocks per chunk (kChunkBlocks; tests use small chunks).
+  WindowBlocks(size_t variables, size_t horizon, size_t chunkBlocks = kChunkBlocks);
 
   size_t size() const { return count_; }
   size_t blocks() const { return (count_ + kLanes - 1) / kLanes; }
   size_t variables() const { return variables_; }
   size_t horizon() const { return horizon_; }
+  size_t chunkBlocks() const { return chunkBlocks_; }
+  size_t chunkWindows() const { return chunkBlocks_ * kLanes; }
+  /// Chunks holding windows (the last one partly filled).
+  size_t chunks() const { return (blocks() + chunkBlocks_ - 1) / chunkBlocks_; }
+  /// Blocks in use in chunk `chunk` (chunkBlocks() for all but the last).
+  size_t blocksIn(size_t chunk) const { return std::min(chunkBlocks_, blocks() - chunk * chunkBlocks_); }
   /// Appends `window` (same shape, horizon <= kMaxPackedHorizon) as window size().
   void append(const ExperienceWindow& window);
   /// Appends window `index` of `other` (same shape), copied packed.
@@ -85,7 +106,8 @@ class WindowBlocks {
   /// masks and bin values (up to kMaxPackedHorizon of each); returns how many.
   size_t masksOf(size_t index, size_t k, uint64_t* masks, uint8_t* bins) const;
 
-  /// Plain view handed to the instruction-set specific code.
+  /// Plain view of one chunk, handed to the instruction-set specific code (block indices
+  /// given with it count within the chunk). Valid until the next append or move.
   struct View {
     uint32_t variables = 0;
     uint32_t horizon = 0;
@@ -98,20 +120,37 @@ class WindowBlocks {
     /// the list's length.
     const uint32_t* overflowData = nullptr;
   };
-  View view() const;
+  /// The view of chunk `chunk` (< chunks(), or 0 while empty).
+  View view(size_t chunk = 0) const;
 
  private:
-  void appendOverflow(const std::vector<uint32_t>& list);
-  void compactOverflow();
+  /// One chunk: chunkBlocks blocks of words, quantised marginals and overflow offsets, and
+  /// the overflow lists of its windows.
+  struct Chunk {
+    std::unique_ptr<uint64_t[]> words;
+    std::unique_ptr<uint8_t[]> quantised;
+    std::unique_ptr<uint32_t[]> overflowStart;  // per lane of every block
+    std::vector<uint32_t> overflowData;
+    size_t overflowLive = 0;  // words of overflowData that live windows refer to
+  };
+  /// Where window `index` is: its chunk, and the offset of its lane's variable-0 word in
+  /// the chunk's words (variable k is kLanes * k further on); its place within the chunk.
+  struct Place {
+    size_t chunk, word, window;
+  };
+  Place placeOf(size_t index) const;
+  /// A place for window count_, a new block zeroed (and a chunk allocated) when needed.
+  Place appendPlace();
+  void appendOverflow(Chunk& chunk, size_t window, const uint32_t* list, size_t length);
+  void dropOverflow(Chunk& chunk, size_t window);
+  static void compactOverflow(Chunk& chunk, size_t windows);
 
   size_t variables_;
   size_t horizon_;
+  size_t chunkBlocks_;
   size_t count_ = 0;
-  std::vector<uint64_t> words_;
-  std::vector<uint8_t> quantised_;
-  std::vector<uint32_t> overflowStart_;  // per lane of every block
-  std::vector<uint32_t> overflowData_;
-  size_t overflowLive_ = 0;  // words of overflowData_ that live windows refer to
+  std::vector<Chunk> chunks_;  // chunks_.size() <= chunks() + 1
+  size_t overflowLive_ = 0;    // sum of the chunks' overflowLive
 };
 
 /// The query side of a search, expanded once: per variable the position mask of every
@@ -168,8 +207,8 @@ class ExpandedQuery {
   View view_;
 };
 
-/// Distances of the query to the kLanes windows of block `block` (lanes past size()
-/// give unspecified values). `scratch` holds 2 * kLanes * variables doubles.
+/// Distances of the query to the kLanes windows of block `block` of the chunk `stored`
+/// (lanes past size() give unspecified values). `scratch` holds 2 * kLanes * variables doubles.
 void blockDistances(Path path, const ExpandedQuery& query, const WindowBlocks::View& stored, size_t block,
                     double distances[kLanes], double* scratch);
 /// Per lane of the block: sum over variables of |q_X,k - q_Y,k| (quantised marginals).

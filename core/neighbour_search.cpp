@@ -72,6 +72,7 @@ struct LinearScanSearch::RangeResult {
 
 LinearScanSearch::LinearScanSearch(LinearScanOptions options) : options_(options) {
   if (options_.threads < 1) throw std::invalid_argument("a search needs at least one thread");
+  if (options_.chunkBlocks < 1) throw std::invalid_argument("a chunk of packed windows needs at least one block");
   if (!kernel::unsupportedReason(options_.path).empty())
     throw std::invalid_argument(std::string("kernel path ") + kernel::pathName(options_.path) + ": " +
                                 kernel::unsupportedReason(options_.path));
@@ -84,7 +85,7 @@ void LinearScanSearch::insert(const Experience* experience) {
     horizon_ = w.horizon();
     blocks_.reset();
     if (horizon_ >= 1 && horizon_ <= kernel::kMaxPackedHorizon)
-      blocks_ = std::make_shared<kernel::WindowBlocks>(variables_, horizon_);
+      blocks_ = std::make_shared<kernel::WindowBlocks>(variables_, horizon_, options_.chunkBlocks);
   }
   if (w.variables() != variables_ || w.horizon() != horizon_)
     throw std::invalid_argument("experience windows differ in shape");
@@ -134,7 +135,8 @@ void LinearScanSearch::remove(ExperienceId id) {
 double LinearScanSearch::packedBytesPerExperience() const { return blocks_ ? blocks_->bytesPerWindow() : 0.0; }
 
 LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery& query,
-                                                     const kernel::WindowBlocks::View& stored, ExperienceId queryId,
+                                                     const std::vector<kernel::WindowBlocks::View>& chunks,
+                                                     ExperienceId queryId,
                                                      size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
                                                      const std::function<bool(const Experience&)>& accept,
                                                      std::atomic<double>* sharedThreshold) const {
@@ -147,10 +149,14 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
   std::vector<double> scratch(2 * kLanes * variables_ + 1);
   uint32_t gaps[kLanes];
   double distances[kLanes];
+  const size_t chunkBlocks = blocks_->chunkBlocks();
   for (size_t b = firstBlock; b < endBlock; ++b) {
     ++result.blocks;
+    // Block b is block b % chunkBlocks of its chunk.
+    const kernel::WindowBlocks::View& stored = chunks[b / chunkBlocks];
+    const size_t inChunk = b % chunkBlocks;
     const size_t lanes = std::min(kLanes, slots_.size() - b * kLanes);
-    if (options_.lowerBound) kernel::blockMarginalGaps(query, stored, b, gaps);
+    if (options_.lowerBound) kernel::blockMarginalGaps(query, stored, inChunk, gaps);
     double threshold = best.threshold();
     if (sharedThreshold) threshold = std::min(threshold, sharedThreshold->load(std::memory_order_relaxed));
     const double limit = (threshold + 1e-9) * gapPerBit;
@@ -169,7 +175,7 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
       ++result.blocksSkipped;
       continue;
     }
-    kernel::blockDistances(options_.path, query, stored, b, distances, scratch.data());
+    kernel::blockDistances(options_.path, query, stored, inChunk, distances, scratch.data());
     for (size_t l = 0; l < lanes; ++l)
       if (live & (1u << l)) best.offer({slots_[b * kLanes + l], distances[l]});
     if (sharedThreshold && best.full()) {
@@ -207,7 +213,8 @@ std::vector<SearchHit> LinearScanSearch::nearest(const Experience& query, size_t
   if (!blocks_) return nearestUnpacked(query, k, maxDistance, accept);
 
   const kernel::ExpandedQuery expanded = query.window.expanded();
-  const kernel::WindowBlocks::View stored = blocks_->view();
+  std::vector<kernel::WindowBlocks::View> stored(blocks_->chunks());
+  for (size_t c = 0; c < stored.size(); ++c) stored[c] = blocks_->view(c);
   const size_t blocks = blocks_->blocks();
   const size_t threads = std::min<size_t>(static_cast<size_t>(options_.threads),
                                           std::max<size_t>(1, slots_.size() / LinearScanOptions::kMinPerThread));

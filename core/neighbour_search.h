@@ -2,9 +2,10 @@
 
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <map>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "core/distance_kernel.h"
@@ -41,6 +42,8 @@ struct LinearScanOptions {
   bool lowerBound = true;
   /// The kernel's instruction-set path (the CPU's fastest by default).
   kernel::Path path = kernel::selectedPath();
+  /// Blocks per chunk of the packed storage (see kernel::WindowBlocks; tests use small ones).
+  size_t chunkBlocks = kernel::kChunkBlocks;
 };
 
 /// Counters of the candidates LinearScanSearch looked at (since construction).
@@ -98,7 +101,8 @@ class LinearScanSearch final : public NeighbourSearch {
 
  private:
   struct RangeResult;
-  RangeResult scan(const kernel::ExpandedQuery& query, const kernel::WindowBlocks::View& stored, ExperienceId queryId,
+  RangeResult scan(const kernel::ExpandedQuery& query, const std::vector<kernel::WindowBlocks::View>& chunks,
+                   ExperienceId queryId,
                    size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
                    const std::function<bool(const Experience&)>& accept, std::atomic<double>* sharedThreshold) const;
   std::vector<SearchHit> nearestUnpacked(const Experience& query, size_t k, double maxDistance,
@@ -107,9 +111,11 @@ class LinearScanSearch final : public NeighbourSearch {
   LinearScanOptions options_;
   size_t variables_ = 0;
   size_t horizon_ = 0;
-  std::vector<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
-  std::vector<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
-  std::unordered_map<ExperienceId, size_t> slotOf_;
+  // Per experience; containers that never copy their elements as they grow (a doubling
+  // vector or a hash table's rehash would, all at once, in the step that crosses the size).
+  std::deque<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
+  std::deque<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
+  std::map<ExperienceId, size_t> slotOf_;
   std::shared_ptr<kernel::WindowBlocks> blocks_;  ///< null when the windows are too long to pack
   mutable SearchStatistics statistics_;
 };

@@ -25,13 +25,16 @@ Eigen::VectorXd LandmarkWindows::distancesFrom(const ExperienceWindow& window) c
     return d;
   }
   const kernel::ExpandedQuery query(window);
-  const kernel::WindowBlocks::View view = blocks_->view();
   scratch_.resize(2 * kernel::kLanes * window.variables() + 1);
   double lanes[kernel::kLanes];
-  for (size_t b = 0; b < blocks_->blocks(); ++b) {
-    kernel::blockDistances(kernel::selectedPath(), query, view, b, lanes, scratch_.data());
-    for (size_t l = 0; l < kernel::kLanes && b * kernel::kLanes + l < windows_.size(); ++l)
-      d(static_cast<Eigen::Index>(b * kernel::kLanes + l)) = lanes[l];
+  for (size_t c = 0; c < blocks_->chunks(); ++c) {
+    const kernel::WindowBlocks::View view = blocks_->view(c);
+    for (size_t cb = 0; cb < blocks_->blocksIn(c); ++cb) {
+      kernel::blockDistances(kernel::selectedPath(), query, view, cb, lanes, scratch_.data());
+      const size_t first = (c * blocks_->chunkBlocks() + cb) * kernel::kLanes;
+      for (size_t l = 0; l < kernel::kLanes && first + l < windows_.size(); ++l)
+        d(static_cast<Eigen::Index>(first + l)) = lanes[l];
+    }
   }
   return d;
 }

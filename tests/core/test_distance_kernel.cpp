@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <set>
 
 #include "core/distance_kernel.h"
 #include "core/information_distance.h"
@@ -219,4 +220,94 @@ TEST(WindowBlocks, UnpackGivesTheOriginalWindowBack) {
   kernel::WindowBlocks copy(30, 20);
   copy.appendFrom(blocks, 2);
   EXPECT_EQ(copy.window(0).bins(), windowOf(originals[2]).bins());
+}
+
+namespace {
+
+/// Words of a window's overflow list worked out from its series: a length word when some
+/// variable has more than four bins or a bin from 16 up, then per such variable a count
+/// word and one word per bin.
+size_t overflowWords(const Series& s) {
+  size_t words = 0;
+  for (const auto& v : s) {
+    const std::set<uint8_t> bins(v.begin(), v.end());
+    if (bins.size() > 4 || *bins.rbegin() >= 16) words += 1 + bins.size();
+  }
+  return words ? words + 1 : 0;
+}
+
+}  // namespace
+
+// Chunks of two blocks (16 windows): windows on both sides of several chunk boundaries give
+// the distances they have alone (InformationDistance bit for bit, the reference within
+// 1e-12) and unpack to the original, their overflow lists included, through moves from the
+// last chunk into earlier ones, removals that empty chunks and appends that refill them.
+TEST_P(EveryPath, WindowsKeepTheirDistancesAcrossChunks) {
+  std::mt19937 rng(53);
+  const size_t vars = 24;
+  const Series querySeries = randomSeries(rng, vars, 20, 8);
+  const ExperienceWindow query = windowOf(querySeries);
+  const kernel::ExpandedQuery expanded(query);
+  kernel::WindowBlocks blocks(vars, 20, 2);
+  EXPECT_EQ(blocks.chunkWindows(), 16u);
+  std::vector<Series> stored;
+  auto add = [&] {
+    Series s = randomSeries(rng, vars, 20, stored.size() % 3 == 0 ? 16 : 8);
+    if (stored.size() % 5 == 0) s[7] = std::vector<uint8_t>(20, 200);  // a bin from 16 up: overflow
+    if (stored.size() % 7 == 0)
+      for (size_t j = 0; j < 20; ++j) s[9][j] = static_cast<uint8_t>(j % 6);  // six bins: overflow
+    stored.push_back(s);
+    blocks.append(windowOf(s));
+  };
+  std::vector<double> scratch(2 * kernel::kLanes * vars);
+  auto check = [&] {
+    ASSERT_EQ(blocks.size(), stored.size());
+    ASSERT_EQ(blocks.chunks(), (stored.size() + 15) / 16);
+    size_t overflow = 0;
+    for (size_t c = 0; c < blocks.chunks(); ++c) {
+      const kernel::WindowBlocks::View view = blocks.view(c);
+      ASSERT_EQ(blocks.blocksIn(c), std::min<size_t>(2, (stored.size() - 16 * c + 7) / 8));
+      for (size_t b = 0; b < blocks.blocksIn(c); ++b) {
+        double out[kernel::kLanes];
+        kernel::blockDistances(GetParam(), expanded, view, b, out, scratch.data());
+        for (size_t l = 0; l < kernel::kLanes && 16 * c + 8 * b + l < stored.size(); ++l) {
+          const Series& s = stored[16 * c + 8 * b + l];
+          ASSERT_EQ(out[l], InformationDistance::distance(query, windowOf(s))) << "window " << 16 * c + 8 * b + l;
+          ASSERT_NEAR(out[l], reference::distance(querySeries, s), 1e-12);
+        }
+      }
+    }
+    for (size_t i = 0; i < stored.size(); ++i) {
+      ASSERT_EQ(blocks.window(i).bins(), windowOf(stored[i]).bins()) << "window " << i;
+      overflow += overflowWords(stored[i]);
+    }
+    EXPECT_DOUBLE_EQ(blocks.bytesPerWindow(), vars * 9.0 + 4.0 + 4.0 * overflow / stored.size());
+  };
+  auto removeAt = [&](size_t index) {
+    blocks.moveLastTo(index);
+    stored[index] = stored.back();
+    stored.pop_back();
+  };
+  for (int i = 0; i < 75; ++i) add();  // five chunks, the last one partly filled
+  check();
+  // The last window (chunk 4) moves into chunks 0, 1 and 3, and into its own chunk.
+  for (size_t index : {0u, 21u, 63u, 70u, 3u}) {
+    removeAt(index);
+    check();
+  }
+  // The last window itself leaves; then down to 9 windows (chunks emptied and dropped).
+  removeAt(stored.size() - 1);
+  check();
+  while (stored.size() > 9) removeAt(rng() % stored.size());
+  check();
+  // Refilled: a chunk kept empty and new ones take windows again.
+  for (int i = 0; i < 40; ++i) add();
+  check();
+  kernel::WindowBlocks copy(vars, 20, 1);
+  for (size_t i = 0; i < stored.size(); ++i) copy.appendFrom(blocks, i);
+  for (size_t i = 0; i < stored.size(); ++i) ASSERT_EQ(copy.window(i).bins(), windowOf(stored[i]).bins());
+  EXPECT_EQ(copy.chunks(), (stored.size() + 7) / 8);
+  EXPECT_DOUBLE_EQ(copy.bytesPerWindow(), blocks.bytesPerWindow());
+  EXPECT_THROW(kernel::WindowBlocks(vars, 20, 0), std::invalid_argument);
+  EXPECT_THROW(blocks.view(blocks.chunks() + 5), std::out_of_range);
 }

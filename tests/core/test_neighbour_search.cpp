@@ -266,3 +266,61 @@ TEST(LinearScanSearch, LongWindowsAreSearchedUnpacked) {
   for (size_t i = 0; i < hits.size(); ++i) EXPECT_EQ(hits[i].experience->id, expected[i].second);
   EXPECT_EQ(search.packedBytesPerExperience(), 0.0);
 }
+
+// Chunks of three blocks (24 windows), windows with overflow lists among them: the scan over
+// 9 000 experiences (two threads engage) returns the full sort's hits with bit-identical
+// distances before and after removals that move records from the last chunk into earlier
+// ones and empty the last chunks, and after new insertions fill them again.
+TEST(LinearScanSearch, SmallChunksGiveTheFullSortsHits) {
+  std::mt19937 rng(59);
+  auto pool = clusteredPool(rng, 9000, 10, 20, 0.15);
+  for (size_t i = 0; i < pool.size(); i += 7) {
+    // Bins from 16 up and more than four bins: the window's overflow list.
+    std::vector<uint8_t> bins = originals()[pool[i].get()].bins();
+    for (size_t j = 0; j < 20; ++j) bins[3 * 20 + j] = static_cast<uint8_t>(i % 2 ? 20 + j % 3 : j % 6);
+    pool[i]->window = ExperienceWindow(10, 20, bins);
+    originals()[pool[i].get()] = *pool[i]->window.held();
+  }
+  for (const ScanCase& c : {ScanCase{kernel::Path::Portable, 1, true}, ScanCase{kernel::selectedPath(), 2, true},
+                            ScanCase{kernel::selectedPath(), 2, false}}) {
+    LinearScanOptions options{c.threads, c.lowerBound, c.path};
+    options.chunkBlocks = 3;
+    LinearScanSearch search(options);
+    std::set<ExperienceId> removed;
+    for (const auto& e : pool) search.insert(e.get());  // the first search owns the records, the others copy
+    auto expectFullSort = [&] {
+      for (size_t q : {0u, 17u, 4500u, 8999u}) {
+        for (size_t k : {1u, 6u, 50u}) {
+          const auto expected = fullSort(pool, *pool[q], k, 3.0, nullptr, removed);
+          const auto hits = search.nearest(*pool[q], k, 3.0, nullptr);
+          ASSERT_EQ(hits.size(), expected.size()) << "query " << q << " k " << k;
+          for (size_t i = 0; i < hits.size(); ++i) {
+            ASSERT_EQ(hits[i].experience->id, expected[i].second);
+            ASSERT_EQ(hits[i].distance, expected[i].first);
+          }
+        }
+      }
+    };
+    expectFullSort();
+    // Early ids leave (the last records move into the first chunks), then the newest
+    // (the last chunks empty), keeping the queries.
+    for (ExperienceId id = 2; id <= 3000; id += 3) {
+      search.remove(id);
+      removed.insert(id);
+    }
+    for (ExperienceId id = 8998; id >= 6000; --id)
+      if (id != 4501 && !removed.count(id)) {
+        search.remove(id);
+        removed.insert(id);
+      }
+    EXPECT_EQ(search.size(), pool.size() - removed.size());
+    expectFullSort();
+    for (ExperienceId id = 6000; id <= 6500; ++id) {
+      search.insert(pool[static_cast<size_t>(id - 1)].get());
+      removed.erase(id);
+    }
+    expectFullSort();
+  }
+  // The records still unpack to the original windows.
+  for (const auto& e : pool) ASSERT_EQ(e->window.unpacked().bins(), originals()[e.get()].bins());
+}
