@@ -150,11 +150,14 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
   uint32_t gaps[kLanes];
   double distances[kLanes];
   const size_t chunkBlocks = blocks_->chunkBlocks();
+  static_assert(decltype(ids_)::kChunkSize % kLanes == 0, "a block's ids lie in one chunk of ids_");
   for (size_t b = firstBlock; b < endBlock; ++b) {
     ++result.blocks;
     // Block b is block b % chunkBlocks of its chunk.
-    const kernel::WindowBlocks::View& stored = chunks[b / chunkBlocks];
-    const size_t inChunk = b % chunkBlocks;
+    const size_t chunk = b / chunkBlocks, inChunk = b - chunk * chunkBlocks;
+    const kernel::WindowBlocks::View& stored = chunks[chunk];
+    const ExperienceId* ids = &ids_[b * kLanes];
+    const Experience* const* slots = &slots_[b * kLanes];
     const size_t lanes = std::min(kLanes, slots_.size() - b * kLanes);
     if (options_.lowerBound) kernel::blockMarginalGaps(query, stored, inChunk, gaps);
     double threshold = best.threshold();
@@ -162,13 +165,13 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
     const double limit = (threshold + 1e-9) * gapPerBit;
     unsigned live = 0;  // bit l: lane l is a candidate still in the running
     for (size_t l = 0; l < lanes; ++l) {
-      if (ids_[b * kLanes + l] == queryId) continue;
+      if (ids[l] == queryId) continue;
       ++result.candidates;
       if (options_.lowerBound && static_cast<double>(gaps[l]) - n > limit) {
         ++result.pruned;
         continue;
       }
-      if (accept && !accept(*slots_[b * kLanes + l])) continue;
+      if (accept && !accept(*slots[l])) continue;
       live |= 1u << l;
     }
     if (!live) {
@@ -177,7 +180,7 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
     }
     kernel::blockDistances(options_.path, query, stored, inChunk, distances, scratch.data());
     for (size_t l = 0; l < lanes; ++l)
-      if (live & (1u << l)) best.offer({slots_[b * kLanes + l], distances[l]});
+      if (live & (1u << l)) best.offer({slots[l], distances[l]});
     if (sharedThreshold && best.full()) {
       const double own = best.threshold();
       double seen = sharedThreshold->load(std::memory_order_relaxed);
@@ -194,7 +197,8 @@ std::vector<SearchHit> LinearScanSearch::nearestUnpacked(const Experience& query
   // Windows too long to pack are held unpacked.
   const ExperienceWindow q = query.window.unpacked();
   std::vector<SearchHit> hits;
-  for (const Experience* e : slots_) {
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    const Experience* e = slots_[i];
     if (e->id == query.id || (accept && !accept(*e))) continue;
     const ExperienceWindow* held = e->window.held();
     const double d = held ? InformationDistance::distance(q, *held) : InformationDistance::distance(q, e->window);

@@ -2,12 +2,12 @@
 
 #include <atomic>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
 #include <vector>
 
+#include "core/chunked_array.h"
 #include "core/distance_kernel.h"
 #include "core/experience.h"
 
@@ -113,8 +113,8 @@ class LinearScanSearch final : public NeighbourSearch {
   size_t horizon_ = 0;
   // Per experience; containers that never copy their elements as they grow (a doubling
   // vector or a hash table's rehash would, all at once, in the step that crosses the size).
-  std::deque<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
-  std::deque<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
+  ChunkedArray<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
+  ChunkedArray<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
   std::map<ExperienceId, size_t> slotOf_;
   std::shared_ptr<kernel::WindowBlocks> blocks_;  ///< null when the windows are too long to pack
   mutable SearchStatistics statistics_;
