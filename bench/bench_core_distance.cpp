@@ -27,6 +27,7 @@
 #include "core/distance_kernel.h"
 #include "core/information_distance.h"
 #include "core/neighbour_search.h"
+#include "core/node_arena.h"
 #include "tests/support/reference_distance.h"
 
 using namespace eiha::core;
@@ -325,7 +326,8 @@ BENCHMARK(BM_AppendLatency)
 
 /// BM_IndexInsertLatency/N/kind: the CPU time of each of N insertions into the search's
 /// per-experience index, as before (kind 0: two std::vectors and an unordered_map id -> slot,
-/// which doubles and rehashes) and now (1: two ChunkedArrays and a std::map).
+/// which doubles and rehashes) and now (1: two ChunkedArrays and a std::map with its nodes
+/// in a NodeArena).
 void BM_IndexInsertLatency(benchmark::State& state) {
   const size_t n = static_cast<size_t>(state.range(0));
   const bool now = state.range(1) != 0;
@@ -338,7 +340,9 @@ void BM_IndexInsertLatency(benchmark::State& state) {
     std::unordered_map<ExperienceId, size_t> slotOfBefore;
     ChunkedArray<const Experience*> slots;
     ChunkedArray<ExperienceId> ids;
-    std::map<ExperienceId, size_t> slotOf;
+    NodeArena nodes;
+    using Allocator = ArenaAllocator<std::pair<const ExperienceId, size_t>>;
+    std::map<ExperienceId, size_t, std::less<ExperienceId>, Allocator> slotOf{Allocator(&nodes)};
     for (size_t i = 0; i < n; ++i) {
       const ExperienceId id = static_cast<ExperienceId>(i + 1);
       const double t0 = threadCpu_ms();

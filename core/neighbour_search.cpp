@@ -151,10 +151,14 @@ LinearScanSearch::RangeResult LinearScanSearch::scan(const kernel::ExpandedQuery
   double distances[kLanes];
   const size_t chunkBlocks = blocks_->chunkBlocks();
   static_assert(decltype(ids_)::kChunkSize % kLanes == 0, "a block's ids lie in one chunk of ids_");
-  for (size_t b = firstBlock; b < endBlock; ++b) {
+  // Block b is block inChunk of chunk `chunk`.
+  size_t chunk = firstBlock / chunkBlocks, inChunk = firstBlock % chunkBlocks;
+  for (size_t b = firstBlock; b < endBlock; ++b, ++inChunk) {
+    if (inChunk == chunkBlocks) {
+      ++chunk;
+      inChunk = 0;
+    }
     ++result.blocks;
-    // Block b is block b % chunkBlocks of its chunk.
-    const size_t chunk = b / chunkBlocks, inChunk = b - chunk * chunkBlocks;
     const kernel::WindowBlocks::View& stored = chunks[chunk];
     const ExperienceId* ids = &ids_[b * kLanes];
     const Experience* const* slots = &slots_[b * kLanes];

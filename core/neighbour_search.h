@@ -10,6 +10,7 @@
 #include "core/chunked_array.h"
 #include "core/distance_kernel.h"
 #include "core/experience.h"
+#include "core/node_arena.h"
 
 namespace eiha::core {
 
@@ -115,7 +116,10 @@ class LinearScanSearch final : public NeighbourSearch {
   // vector or a hash table's rehash would, all at once, in the step that crosses the size).
   ChunkedArray<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
   ChunkedArray<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
-  std::map<ExperienceId, size_t> slotOf_;
+  using SlotIndexAllocator = ArenaAllocator<std::pair<const ExperienceId, size_t>>;
+  std::unique_ptr<NodeArena> slotNodes_ = std::make_unique<NodeArena>();  // before slotOf_: outlives it
+  std::map<ExperienceId, size_t, std::less<ExperienceId>, SlotIndexAllocator> slotOf_{
+      SlotIndexAllocator(slotNodes_.get())};
   std::shared_ptr<kernel::WindowBlocks> blocks_;  ///< null when the windows are too long to pack
   mutable SearchStatistics statistics_;
 };
