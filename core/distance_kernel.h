@@ -69,7 +69,7 @@ constexpr size_t kChunkBlocks = 128;
 ///
 /// The blocks are held in chunks of chunkBlocks() blocks, each allocated once at its full
 /// size and never moved or copied: appending a window copies no stored one, whatever the
-/// count (only the list of chunk pointers grows, 8 bytes per 1 024 windows). Each chunk holds
+/// count (only the list of chunks grows, 56 bytes per chunk of 1 024 windows). Each chunk holds
 /// its windows' overflow lists, so their growth and compaction copy at most one chunk's
 /// lists. Window i is in chunk i / chunkWindows(), block (i % chunkWindows()) / kLanes of
 /// it; a word for block b of a chunk, variable k, lane l is at words[(b * variables + k) * kLanes + l]
