@@ -3,12 +3,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
+#include "core/chunked_array.h"
 #include "core/distance_kernel.h"
 #include "core/experience.h"
+#include "core/node_arena.h"
 
 namespace eiha::core {
 
@@ -41,6 +43,8 @@ struct LinearScanOptions {
   bool lowerBound = true;
   /// The kernel's instruction-set path (the CPU's fastest by default).
   kernel::Path path = kernel::selectedPath();
+  /// Blocks per chunk of the packed storage (see kernel::WindowBlocks; tests use small ones).
+  size_t chunkBlocks = kernel::kChunkBlocks;
 };
 
 /// Counters of the candidates LinearScanSearch looked at (since construction).
@@ -98,7 +102,8 @@ class LinearScanSearch final : public NeighbourSearch {
 
  private:
   struct RangeResult;
-  RangeResult scan(const kernel::ExpandedQuery& query, const kernel::WindowBlocks::View& stored, ExperienceId queryId,
+  RangeResult scan(const kernel::ExpandedQuery& query, const std::vector<kernel::WindowBlocks::View>& chunks,
+                   ExperienceId queryId,
                    size_t firstBlock, size_t endBlock, size_t k, double maxDistance,
                    const std::function<bool(const Experience&)>& accept, std::atomic<double>* sharedThreshold) const;
   std::vector<SearchHit> nearestUnpacked(const Experience& query, size_t k, double maxDistance,
@@ -107,9 +112,14 @@ class LinearScanSearch final : public NeighbourSearch {
   LinearScanOptions options_;
   size_t variables_ = 0;
   size_t horizon_ = 0;
-  std::vector<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
-  std::vector<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
-  std::unordered_map<ExperienceId, size_t> slotOf_;
+  // Per experience; containers that never copy their elements as they grow (a doubling
+  // vector or a hash table's rehash would, all at once, in the step that crosses the size).
+  ChunkedArray<const Experience*> slots_;  ///< slot i = window i of blocks_ (when packed)
+  ChunkedArray<ExperienceId> ids_;         ///< slots_[i]->id, read without touching the experience
+  using SlotIndexAllocator = ArenaAllocator<std::pair<const ExperienceId, size_t>>;
+  std::unique_ptr<NodeArena> slotNodes_ = std::make_unique<NodeArena>();  // before slotOf_: outlives it
+  std::map<ExperienceId, size_t, std::less<ExperienceId>, SlotIndexAllocator> slotOf_{
+      SlotIndexAllocator(slotNodes_.get())};
   std::shared_ptr<kernel::WindowBlocks> blocks_;  ///< null when the windows are too long to pack
   mutable SearchStatistics statistics_;
 };
