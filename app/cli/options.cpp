@@ -96,10 +96,11 @@ std::string Options::helpText(const std::string& usageLine) const {
     const Spec& spec = specs_.at(name);
     std::string left = "  --" + name + (spec.takesValue ? " VALUE" : "");
     out << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << spec.help;
-    if (spec.defaultValue) out << " (default: " << *spec.defaultValue << ")";
+    if (spec.defaultValue && !spec.defaultValue->empty()) out << " (default: " << *spec.defaultValue << ")";
     out << "\n";
   }
-  out << "  -h, --help" << std::string(18, ' ') << "show this help\n";
+  const std::string help = "  -h, --help";
+  out << help << std::string(28 - help.size(), ' ') << "show this help\n";
   return out.str();
 }
 
