@@ -191,8 +191,8 @@ ResultsPage::ResultsPage(QWidget* parent) : QWidget(parent) {
   agreementLayout->addWidget(kappa_);
   auto* agreementSplit = new QSplitter(Qt::Horizontal, agreement);
   auto* agreementTables = new QSplitter(Qt::Vertical, agreementSplit);
-  agreementTable_ = makeTable(agreementTables, {tr("Label"), kappaHeader(100), tr("Events A"), tr("Events B"),
-                                                tr("Matched"), tr("Precision"), tr("Recall"), tr("F1")});
+  agreementTable_ = makeTable(agreementTables, {tr("Label"), kappaHeader(grid_->value()), tr("Events A"),
+                                                tr("Events B"), tr("Matched"), tr("Precision"), tr("Recall"), tr("F1")});
   agreementTable_->setObjectName(QStringLiteral("agreementTable"));
   confusion_ = makeTable(agreementTables, {});
   confusion_->setObjectName(QStringLiteral("agreementConfusion"));
