@@ -297,8 +297,8 @@ void CodePage::buildActions() {
   fixedBindings_.push_back({tr("Wheel / Shift+wheel"), tr("Zoom / scroll the timeline")});
 }
 
-std::vector<CodeKeyBinding> CodePage::keyBindings() const {
-  std::vector<CodeKeyBinding> bindings = fixedBindings_;
+std::vector<KeyBinding> CodePage::keyBindings() const {
+  std::vector<KeyBinding> bindings = fixedBindings_;
   for (const sessions::Code& c : scheme_)
     if (!c.key.empty())
       bindings.push_back({q(c.key), c.kind == sessions::CodeKind::State
@@ -917,8 +917,8 @@ void CodePage::setScheme(std::vector<sessions::Code> codes) {
   refreshTracks();
 }
 
-std::vector<CodeKeyBinding> CodePage::reservedKeys() const {
-  std::vector<CodeKeyBinding> reserved = fixedBindings_;
+std::vector<KeyBinding> CodePage::reservedKeys() const {
+  std::vector<KeyBinding> reserved = fixedBindings_;
   reserved.insert(reserved.end(), windowKeys_.begin(), windowKeys_.end());
   return reserved;
 }

@@ -108,12 +108,12 @@ class CodePage : public QWidget {
   widgets::VideoPlayerView* player(VideoLayout which) const;
   CodeSession* session() const { return session_.get(); }
   /// Every key of the mode, for the Help > Keyboard shortcuts dialog.
-  std::vector<CodeKeyBinding> keyBindings() const;
+  std::vector<KeyBinding> keyBindings() const;
   /// Keys the window around the mode uses (Start, Pause, mode keys, menus...): the
   /// coding scheme dialog refuses them as code keys, naming what they do.
-  void setWindowKeys(std::vector<CodeKeyBinding> keys) { windowKeys_ = std::move(keys); }
+  void setWindowKeys(std::vector<KeyBinding> keys) { windowKeys_ = std::move(keys); }
   /// Keys a code may not take: the mode's own and the window's (setWindowKeys).
-  std::vector<CodeKeyBinding> reservedKeys() const;
+  std::vector<KeyBinding> reservedKeys() const;
   /// Shows the coding scheme dialog (modal).
   void editScheme();
   /// Links an external video to the open trial (replacing its link, if any) at
@@ -181,8 +181,8 @@ class CodePage : public QWidget {
   QTimer* playTimer_;
   QElapsedTimer playClock_;
   std::vector<QAction*> codeActions_;
-  std::vector<CodeKeyBinding> fixedBindings_;
-  std::vector<CodeKeyBinding> windowKeys_;
+  std::vector<KeyBinding> fixedBindings_;
+  std::vector<KeyBinding> windowKeys_;
 
   int64_t playhead_ms_ = 0;
   double playStart_ms_ = 0;

@@ -19,7 +19,7 @@ enum Column { KeyColumn, NameColumn, KindColumn, ColourColumn, ColumnCount };
 constexpr int kIdRole = Qt::UserRole + 1;
 }  // namespace
 
-CodeSchemeDialog::CodeSchemeDialog(const std::vector<sessions::Code>& codes, std::vector<CodeKeyBinding> reservedKeys,
+CodeSchemeDialog::CodeSchemeDialog(const std::vector<sessions::Code>& codes, std::vector<KeyBinding> reservedKeys,
                                    QWidget* parent)
     : QDialog(parent), reserved_(std::move(reservedKeys)) {
   setWindowTitle(tr("Coding scheme"));
@@ -118,7 +118,7 @@ QString CodeSchemeDialog::problem() const {
     if (key.isEmpty()) continue;
     if (keys.contains(key)) return tr("Row %1: the key %2 is used twice.").arg(row).arg(key);
     const QString native = QKeySequence(key).toString(QKeySequence::NativeText);
-    for (const CodeKeyBinding& taken : reserved_) {
+    for (const KeyBinding& taken : reserved_) {
       const QStringList takenKeys = taken.keys.split(QStringLiteral(", "));
       if (takenKeys.contains(native) || takenKeys.contains(key))
         return tr("Row %1: %2 is already the key of \"%3\"; choose another key (Help > Keyboard shortcuts "

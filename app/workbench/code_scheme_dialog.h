@@ -21,7 +21,7 @@ class CodeSchemeDialog : public QDialog {
   Q_OBJECT
  public:
   /// `reservedKeys`: the mode's and the window's own bindings (keys as QKeySequence::NativeText).
-  CodeSchemeDialog(const std::vector<sessions::Code>& codes, std::vector<CodeKeyBinding> reservedKeys,
+  CodeSchemeDialog(const std::vector<sessions::Code>& codes, std::vector<KeyBinding> reservedKeys,
                    QWidget* parent = nullptr);
   /// The codes as edited, in row order (ids kept for existing codes, 0 for new ones).
   std::vector<sessions::Code> codes() const;
@@ -35,7 +35,7 @@ class CodeSchemeDialog : public QDialog {
   void addRow(const sessions::Code& code);
   QTableWidget* table_;
   QLabel* problem_;
-  std::vector<CodeKeyBinding> reserved_;
+  std::vector<KeyBinding> reserved_;
 };
 
 }  // namespace eiha::app

@@ -16,8 +16,8 @@ KeyboardShortcutsDialog::KeyboardShortcutsDialog(const std::vector<Group>& group
   table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  auto add = [this](const QString& where, const std::vector<CodeKeyBinding>& keys) {
-    for (const CodeKeyBinding& key : keys) {
+  auto add = [this](const QString& where, const std::vector<KeyBinding>& keys) {
+    for (const KeyBinding& key : keys) {
       const int row = table_->rowCount();
       table_->insertRow(row);
       table_->setItem(row, 0, new QTableWidgetItem(where));

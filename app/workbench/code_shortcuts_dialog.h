@@ -21,7 +21,7 @@ class KeyboardShortcutsDialog : public QDialog {
   /// Bindings of one place ("Window", "Run mode", "Code mode").
   struct Group {
     QString where;
-    std::vector<CodeKeyBinding> keys;
+    std::vector<KeyBinding> keys;
   };
   explicit KeyboardShortcutsDialog(const std::vector<Group>& groups, QWidget* parent = nullptr);
   QTableWidget* table() const { return table_; }

@@ -114,8 +114,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   helpMenu->addAction(tr("&Keyboard shortcuts"), QKeySequence(Qt::CTRL | Qt::Key_Slash), this,
                       &MainWindow::showKeyboardShortcuts);
   // Code keys may not take the window's keys (nor the Run mode's Esc, which Code mode shares).
-  std::vector<CodeKeyBinding> reserved = windowKeyBindings();
-  for (const CodeKeyBinding& b : run_->keyBindings()) reserved.push_back(b);
+  std::vector<KeyBinding> reserved = windowKeyBindings();
+  for (const KeyBinding& b : run_->keyBindings()) reserved.push_back(b);
   for (QAction* menu : menuBar()->actions()) {
     const QKeySequence mnemonic = QKeySequence::mnemonic(menu->text());
     if (!mnemonic.isEmpty())
@@ -236,8 +236,8 @@ void MainWindow::updateModeKeys() {
   run_->controls()->pauseAction()->setShortcut(mode() == Mode::Code ? QKeySequence() : kPauseKey);
 }
 
-std::vector<CodeKeyBinding> MainWindow::windowKeyBindings() const {
-  std::vector<CodeKeyBinding> keys;
+std::vector<KeyBinding> MainWindow::windowKeyBindings() const {
+  std::vector<KeyBinding> keys;
   QAction* pause = run_->controls()->pauseAction();
   for (QMenu* menu : menuBar()->findChildren<QMenu*>())
     for (QAction* action : menu->actions()) {

@@ -61,7 +61,7 @@ class MainWindow : public QMainWindow {
   void addInterchangeMenus(QMenu* trialMenu);
   void addVideoLinkMenus(QMenu* trialMenu);
   /// The window's own keys (menus, with Pause's key even while Code mode lends it to the player).
-  std::vector<CodeKeyBinding> windowKeyBindings() const;
+  std::vector<KeyBinding> windowKeyBindings() const;
   /// Space is Pause outside Code mode and the player's play / pause in it (two owners would cancel out).
   void updateModeKeys();
 

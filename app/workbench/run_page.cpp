@@ -116,7 +116,7 @@ QDockWidget* RunPage::addDock(QWidget* content, const QString& title, const QStr
 
 QList<QDockWidget*> RunPage::docks() const { return findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly); }
 
-std::vector<CodeKeyBinding> RunPage::keyBindings() const {
+std::vector<KeyBinding> RunPage::keyBindings() const {
   return {{emergencyStop_->key().toString(QKeySequence::NativeText),
            tr("Emergency stop: stop every part of the real robot at once")}};
 }

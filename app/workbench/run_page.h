@@ -54,7 +54,7 @@ class RunPage : public QMainWindow {
   widgets::ExperienceMapView* map() const { return map_; }
   QList<QDockWidget*> docks() const;
   /// The Run mode's own keys (Esc, the emergency stop), for Help > Keyboard shortcuts.
-  std::vector<CodeKeyBinding> keyBindings() const;
+  std::vector<KeyBinding> keyBindings() const;
 
  signals:
   /// The emergency stop key (Esc) was pressed in Run mode: stop every part of the real robot.
